@@ -1,0 +1,16 @@
+// A subcommand: its CLI11 definition and what runs once the line is parsed.
+// Each subcommand lives in its own file and only registers itself here; the
+// real work happens in the modules below (io, render, path).
+#pragma once
+
+#include <functional>
+#include <CLI/CLI.hpp>
+
+namespace pathcast::app {
+
+struct Command {
+  CLI::App* cli = nullptr;
+  std::function<int()> run;  // returns the exit status; may throw pathcast::Error
+};
+
+}  // namespace pathcast::app

@@ -1,0 +1,16 @@
+// Every subcommand registers itself in register_commands (commands.cpp).
+#pragma once
+
+#include <vector>
+
+#include "app/command.h"
+
+namespace pathcast::app {
+
+void register_commands(CLI::App& cli, std::vector<Command>& out);
+
+// One per subcommand file (app/cmd_*.cpp).
+Command add_sample_command(CLI::App& cli);
+Command add_metrics_command(CLI::App& cli);
+
+}  // namespace pathcast::app

@@ -1,0 +1,35 @@
+#include "path/keyframes.h"
+
+namespace pathcast::path {
+
+std::string_view to_string(OrientationMethod m) {
+  switch (m) {
+    case OrientationMethod::Slerp: return "slerp";
+    case OrientationMethod::Squad: return "squad";
+    case OrientationMethod::SquadUniform: return "squad-uniform";
+  }
+  return "?";
+}
+
+std::string_view to_string(PositionMethod m) {
+  switch (m) {
+    case PositionMethod::Linear: return "linear";
+    case PositionMethod::Bezier: return "bezier";
+    case PositionMethod::Lagrange: return "lagrange";
+  }
+  return "?";
+}
+
+std::optional<OrientationMethod> parse_orientation_method(std::string_view name) {
+  for (auto m : {OrientationMethod::Slerp, OrientationMethod::Squad, OrientationMethod::SquadUniform})
+    if (to_string(m) == name) return m;
+  return std::nullopt;
+}
+
+std::optional<PositionMethod> parse_position_method(std::string_view name) {
+  for (auto m : {PositionMethod::Linear, PositionMethod::Bezier, PositionMethod::Lagrange})
+    if (to_string(m) == name) return m;
+  return std::nullopt;
+}
+
+}  // namespace pathcast::path

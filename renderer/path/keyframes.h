@@ -1,0 +1,47 @@
+// The camera keyframes as the path maths sees them: already validated,
+// in radians-free SI units (seconds, scene units, degrees for fov only).
+// Nothing here knows where the keys came from (YAML, import, tests).
+#pragma once
+
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+namespace pathcast::path {
+
+enum class OrientationMethod { Slerp, Squad, SquadUniform };
+enum class PositionMethod { Linear, Bezier, Lagrange };
+
+// Names as written in files and on the command line (SPEC §3).
+std::string_view to_string(OrientationMethod m);
+std::string_view to_string(PositionMethod m);
+std::optional<OrientationMethod> parse_orientation_method(std::string_view name);
+std::optional<PositionMethod> parse_position_method(std::string_view name);
+
+// Explicit Bézier control points next to a key (absolute positions, SPEC §3).
+struct BezierHandles {
+  std::optional<glm::dvec3> in;   // last inner control point of the segment ending here
+  std::optional<glm::dvec3> out;  // first inner control point of the segment starting here
+};
+
+struct Keyframe {
+  double t = 0.0;            // seconds, strictly increasing over the keys
+  glm::dvec3 position{0.0};
+  glm::dquat orientation{1.0, 0.0, 0.0, 0.0};  // unit, camera frame -> world (SPEC §2)
+  double fov_deg = 50.0;     // vertical field of view
+  BezierHandles handles;
+};
+
+struct PathSpec {
+  std::vector<Keyframe> keys;  // at least 2
+  double fps = 30.0;
+  bool loop = false;
+  double duration = 0.0;       // loop only: the time at which key 0 recurs (> last key's t)
+  OrientationMethod orientation = OrientationMethod::Squad;
+  PositionMethod position = PositionMethod::Bezier;
+};
+
+}  // namespace pathcast::path

@@ -1,0 +1,14 @@
+#include <gtest/gtest.h>
+
+#include "path/keyframes.h"
+
+using namespace pathcast::path;
+
+TEST(Keyframes, MethodNamesRoundTrip) {
+  for (auto m : {OrientationMethod::Slerp, OrientationMethod::Squad, OrientationMethod::SquadUniform})
+    EXPECT_EQ(parse_orientation_method(to_string(m)), m);
+  for (auto m : {PositionMethod::Linear, PositionMethod::Bezier, PositionMethod::Lagrange})
+    EXPECT_EQ(parse_position_method(to_string(m)), m);
+  EXPECT_FALSE(parse_orientation_method("Squad").has_value());
+  EXPECT_FALSE(parse_position_method("cubic").has_value());
+}
