@@ -34,7 +34,9 @@ YamlMap::YamlMap(const YamlNode& node, std::span<const std::string_view> allowed
         message += " (expected one of " + join_names(allowed) + ")";
       throw_data_error(key.mark(), at_map(message));
     }
-    entries_.push_back({name, key, node.child(it->second, join_field(map_field, name))});
+    YamlNode value = node.child(it->second, join_field(map_field, name));
+    if (it->second.IsNull()) value = value.placed_at(it->first.Mark());
+    entries_.push_back({name, key, value});
   }
 }
 

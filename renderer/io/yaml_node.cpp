@@ -87,10 +87,10 @@ std::string join_field(std::string_view parent, std::string_view key) {
 }
 
 YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string field)
-    : node_(std::move(node)), file_(std::move(file)), field_(std::move(field)) {}
+    : node_(std::move(node)), mark_(node_.Mark()), file_(std::move(file)), field_(std::move(field)) {}
 
 SourceMark YamlNode::mark() const {
-  const YAML::Mark m = node_.Mark();
+  const YAML::Mark& m = mark_;
   if (m.is_null()) return {*file_, 0, 0};
   return {*file_, m.line + 1, m.column + 1};
 }
@@ -203,6 +203,12 @@ std::size_t YamlNode::choice(std::span<const std::string_view> names) const {
 
 YamlNode YamlNode::child(const YAML::Node& node, std::string field) const {
   return YamlNode(node, file_, std::move(field));
+}
+
+YamlNode YamlNode::placed_at(const YAML::Mark& mark) const {
+  YamlNode out = *this;
+  out.mark_ = mark;
+  return out;
 }
 
 }  // namespace pathcast::io

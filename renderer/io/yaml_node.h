@@ -96,6 +96,10 @@ class YamlNode {
 
   // A node of the same file (a child of this one, or a key of a map).
   YamlNode child(const YAML::Node& node, std::string field) const;
+  // The same node reported at another place. yaml-cpp marks an empty value
+  // (`fps:` followed by nothing) at the next token, often on the next line;
+  // a map reports such a value at its key instead.
+  YamlNode placed_at(const YAML::Mark& mark) const;
 
  private:
   double number_or_fail(std::string_view expected) const;
@@ -104,6 +108,7 @@ class YamlNode {
   std::string prefixed(std::string_view message) const;
 
   YAML::Node node_;
+  YAML::Mark mark_;
   std::shared_ptr<const std::string> file_;
   std::string field_;
 };

@@ -43,17 +43,12 @@ std::optional<std::string_view> nearest_name(std::string_view word, std::span<co
   std::size_t best_score = std::numeric_limits<std::size_t>::max();
   for (std::string_view c : candidates) {
     const std::string lc = lower(c);
-    std::size_t score;
-    if (lc == w) {
-      score = 0;
-    } else if (std::min(w.size(), lc.size()) >= 3 && (lc.starts_with(w) || w.starts_with(lc))) {
-      score = 1;  // "fov" for "fov_deg", "look_at_target" for "look_at"
-    } else {
-      const std::size_t d = edit_distance(w, lc);
-      const std::size_t limit = std::max<std::size_t>(1, std::max(w.size(), lc.size()) / 3);
-      if (d > limit) continue;
-      score = d;
-    }
+    // Ranked by edit distance; a long-enough prefix ("fov" for "fov_deg")
+    // qualifies even when its distance is beyond the limit.
+    const std::size_t score = edit_distance(w, lc);
+    const std::size_t limit = std::max<std::size_t>(1, std::max(w.size(), lc.size()) / 3);
+    const bool prefix = std::min(w.size(), lc.size()) >= 3 && (lc.starts_with(w) || w.starts_with(lc));
+    if (score > limit && !prefix) continue;
     if (score < best_score) {
       best_score = score;
       best = c;

@@ -15,10 +15,11 @@ namespace pathcast::io {
 // "psoition"→"position" is 1).
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
-// The candidate a user most plausibly meant by `word`, or nothing when no
-// candidate is close: a case-insensitive match, a prefix of at least 3
-// characters either way ("fov"→"fov_deg"), or an edit distance of at most a third of the longer
-// name (at least 1). Ties go to the earlier candidate.
+// The candidate a user most plausibly meant by `word` (case-insensitive),
+// or nothing when none is close: the smallest edit distance among those at
+// most a third of the longer name away (at least 1), or that are a prefix of
+// at least 3 characters either way ("fov"→"fov_deg"). Ties go to the earlier
+// candidate.
 std::optional<std::string_view> nearest_name(std::string_view word, std::span<const std::string_view> candidates);
 
 // "a, b, c" — for "expected one of …".

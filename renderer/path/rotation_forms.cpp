@@ -9,14 +9,21 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-// cos and sin of half an angle given in degrees, exact at multiples of 180°
-// (so Euler 90°/180° give exact zeros rather than 6e-17).
+// cos and sin of half an angle given in degrees, exact at multiples of 90°
+// (so a 180° turn gives an exact zero rather than 6e-17, and a 90° turn
+// equal components).
 void half_angle(double deg, double& c, double& s) {
   const double half = 0.5 * deg;
   const double r = std::remainder(half, 360.0);  // in [-180, 180]
   if (r == 0.0) { c = 1.0; s = 0.0; return; }
   if (r == 90.0 || r == -90.0) { c = 0.0; s = r > 0 ? 1.0 : -1.0; return; }
   if (r == 180.0 || r == -180.0) { c = -1.0; s = 0.0; return; }
+  if (std::abs(r) == 45.0 || std::abs(r) == 135.0) {
+    const double h = std::sqrt(0.5);
+    c = std::abs(r) == 45.0 ? h : -h;
+    s = r > 0 ? h : -h;
+    return;
+  }
   c = std::cos(r * kDegToRad);
   s = std::sin(r * kDegToRad);
 }
