@@ -20,11 +20,13 @@ using path::PathSpec;
 constexpr std::string_view kWhatFile = "a camera path (a YAML map starting with 'camera-path: 1')";
 constexpr std::array<std::string_view, 8> kTopKeys = {"camera-path", "fps",           "loop", "duration",
                                                       "defaults",    "interpolation", "keys", "ease"};
-constexpr std::array<std::string_view, 11> kKeyKeys = {"t",         "frame",     "position",  "look_at",
-                                                       "up",        "roll_deg",  "quat_wxyz", "quat_xyzw",
-                                                       "euler_deg", "fov_deg",   "handles"};
-constexpr std::array<std::string_view, 4> kOrientationForms = {"look_at", "quat_wxyz", "quat_xyzw", "euler_deg"};
-constexpr std::array<std::string_view, 4> kOrientationNames = {"slerp", "squad", "squad-uniform", "c2-spline"};
+constexpr std::array<std::string_view, 11> kKeyKeys = {"t",         "frame",    "position",  "look_at",
+                                                       "up",        "roll_deg", "quat_wxyz", "quat_xyzw",
+                                                       "euler_deg", "fov_deg",  "handles"};
+constexpr std::array<std::string_view, 4> kOrientationForms = {"look_at", "quat_wxyz", "quat_xyzw",
+                                                               "euler_deg"};
+constexpr std::array<std::string_view, 4> kOrientationNames = {"slerp", "squad", "squad-uniform",
+                                                               "c2-spline"};
 constexpr std::array<std::string_view, 3> kPositionNames = {"linear", "bezier", "lagrange"};
 constexpr std::array<std::string_view, 2> kTimingNames = {"keys", "constant-speed"};
 constexpr double kMinQuatNorm = 1e-6;  // SPEC §3
@@ -52,7 +54,8 @@ glm::dvec3 read_point(const YamlNode& n) {
 }
 
 double read_fov(const YamlNode& n) {
-  return n.number([](double v) { return v > 0.0 && v < 180.0; }, "a field of view in degrees with 0 < fov_deg < 180");
+  return n.number([](double v) { return v > 0.0 && v < 180.0; },
+                  "a field of view in degrees with 0 < fov_deg < 180");
 }
 
 // What the whole file says, besides the keys.
@@ -75,7 +78,8 @@ glm::dquat read_quaternion(const YamlNode& n, bool wxyz) {
     norm = scale * std::sqrt(sum);
   }
   if (!(norm >= kMinQuatNorm))
-    n.fail("expected a non-zero quaternion (|q| >= 1e-6; it is normalised on load), found |q| = " + num(norm));
+    n.fail("expected a non-zero quaternion (|q| >= 1e-6; it is normalised on load), found |q| = " +
+           num(norm));
   const double w = wxyz ? a[0] : a[3], x = wxyz ? a[1] : a[0], y = wxyz ? a[2] : a[1], z = wxyz ? a[3] : a[2];
   return glm::dquat((w / scale) / (norm / scale), (x / scale) / (norm / scale), (y / scale) / (norm / scale),
                     (z / scale) / (norm / scale));
@@ -108,27 +112,29 @@ glm::dquat read_look_at(const YamlMap& key, const glm::dvec3& position) {
       break;
   }
   const YamlNode& where = up_node ? *up_node : target_node;
-  where.fail("the view direction " + vec(glm::normalize(target - position)) + " is parallel to up " + vec(up) +
-             ": expected a target not straight above or below the camera, or another 'up'");
+  where.fail("the view direction " + vec(glm::normalize(target - position)) + " is parallel to up " +
+             vec(up) + ": expected a target not straight above or below the camera, or another 'up'");
 }
 
 glm::dquat read_orientation(const YamlMap& key, const glm::dvec3& position) {
   const std::string& field = key.node().field();
   std::string_view form;
   for (std::string_view name : key.keys()) {
-    if (std::find(kOrientationForms.begin(), kOrientationForms.end(), name) == kOrientationForms.end()) continue;
+    if (std::find(kOrientationForms.begin(), kOrientationForms.end(), name) == kOrientationForms.end())
+      continue;
     if (!form.empty())
       fail_at(key.key_mark(name), field,
-              "two orientations, '" + std::string(form) + "' and '" + std::string(name) + "': expected exactly one of " +
-                  join_names(kOrientationForms));
+              "two orientations, '" + std::string(form) + "' and '" + std::string(name) +
+                  "': expected exactly one of " + join_names(kOrientationForms));
     form = name;
   }
   if (form != "look_at")
     for (std::string_view extra : {"up", "roll_deg"})
       if (key.has(extra))
         fail_at(key.key_mark(extra), join_field(field, extra),
-                form.empty() ? "only allowed with look_at, and this key has no look_at"
-                             : "only allowed with look_at, but this key's orientation is " + std::string(form));
+                form.empty()
+                    ? "only allowed with look_at, and this key has no look_at"
+                    : "only allowed with look_at, but this key's orientation is " + std::string(form));
   if (form.empty()) key.node().fail("missing orientation: expected one of " + join_names(kOrientationForms));
   if (form == "look_at") return read_look_at(key, position);
   if (form == "euler_deg") return read_euler(key.get(form));
@@ -168,12 +174,15 @@ ReadKey read_key(const YamlNode& node, const Settings& s, std::size_t index, std
     if (!s.fps_given)
       fail_at(key.key_mark("frame"), frame->field(),
               "needs an explicit 'fps:' at the top of the file (frames are converted to seconds with it)");
-    const std::int64_t k = frame->integer([](std::int64_t v) { return v >= 0; }, "a frame number (a whole number >= 0)");
+    const std::int64_t k =
+        frame->integer([](std::int64_t v) { return v >= 0; }, "a frame number (a whole number >= 0)");
     out.key.t = static_cast<double>(k) / s.spec.fps;
-    if (!in_range(out.key.t)) frame->fail("expected a frame within 1e9 seconds, found frame " + std::to_string(k));
+    if (!in_range(out.key.t))
+      frame->fail("expected a frame within 1e9 seconds, found frame " + std::to_string(k));
     out.time_mark = key.key_mark("frame");
     out.time_field = frame->field();
-    out.time_text = "frame " + std::to_string(k) + " (" + num(out.key.t) + " s at " + num(s.spec.fps) + " fps)";
+    out.time_text =
+        "frame " + std::to_string(k) + " (" + num(out.key.t) + " s at " + num(s.spec.fps) + " fps)";
   } else {
     node.fail("missing time: expected 't: SECONDS' or 'frame: N'");
   }
@@ -205,7 +214,8 @@ ReadKey read_key(const YamlNode& node, const Settings& s, std::size_t index, std
 
 Settings read_settings(const YamlMap& top) {
   Settings s;
-  top.get("camera-path").integer([](std::int64_t v) { return v == 1; }, "1 (the camera-path version this pathcast reads)");
+  top.get("camera-path")
+      .integer([](std::int64_t v) { return v == 1; }, "1 (the camera-path version this pathcast reads)");
 
   if ((s.fps_node = top.find("fps"))) {
     s.spec.fps = s.fps_node->number([](double v) { return v > 0.0; }, "a number of frames per second > 0");
@@ -216,13 +226,15 @@ Settings read_settings(const YamlMap& top) {
     if (!s.spec.loop)
       fail_at(top.key_mark("duration"), "duration",
               "only used with 'loop: true' (the time at which key 0 recurs), but this path is not a loop");
-    s.spec.duration = s.duration_node->number(in_range, "a time in seconds (a finite number of magnitude at most 1e9)");
+    s.spec.duration =
+        s.duration_node->number(in_range, "a time in seconds (a finite number of magnitude at most 1e9)");
   } else if (s.spec.loop) {
     s.loop_node->fail("'loop: true' needs 'duration:', the time at which key 0 recurs");
   }
   if (top.has("ease"))
-    fail_at(top.key_mark("ease"), "ease",
-            "only used with 'timing: constant-speed', which is not available yet in this version of pathcast");
+    fail_at(
+        top.key_mark("ease"), "ease",
+        "only used with 'timing: constant-speed', which is not available yet in this version of pathcast");
 
   if (auto d = top.find("defaults")) {
     const YamlMap defaults(*d, {"fov_deg"});
@@ -233,7 +245,9 @@ Settings read_settings(const YamlMap& top) {
     if (auto o = interp.find("orientation")) {
       const std::size_t i = o->choice(kOrientationNames);
       if (kOrientationNames[i] == "c2-spline")
-        o->fail("'c2-spline' is not available yet in this version of pathcast: expected slerp, squad or squad-uniform");
+        o->fail(
+            "'c2-spline' is not available yet in this version of pathcast: expected slerp, squad or "
+            "squad-uniform");
       s.spec.orientation = *path::parse_orientation_method(kOrientationNames[i]);
     }
     if ((s.position_node = interp.find("position")))
@@ -285,27 +299,30 @@ path::PathSpec read_camera_path(const YamlDocument& doc, Diagnostics& diagnostic
   const double t0 = keys.front().key.t, t_last = keys.back().key.t;
 
   if (s.spec.loop && !(s.spec.duration > t_last))
-    s.duration_node->fail("expected the time at which key 0 recurs, after the last key's " + keys.back().time_text +
-                          ", found " + num(s.spec.duration));
+    s.duration_node->fail("expected the time at which key 0 recurs, after the last key's " +
+                          keys.back().time_text + ", found " + num(s.spec.duration));
   if (s.spec.position == path::PositionMethod::Lagrange) {
     if (s.spec.loop)
-      s.position_node->fail("lagrange cannot close a loop (it is one polynomial through all keys): expected linear "
-                            "or bezier with 'loop: true'");
+      s.position_node->fail(
+          "lagrange cannot close a loop (it is one polynomial through all keys): expected linear "
+          "or bezier with 'loop: true'");
     if (keys.size() > kLagrangeWarnKeys)
       s.position_node->warn(diagnostics, "lagrange through " + std::to_string(keys.size()) +
-                                             " keys: one polynomial of degree " + std::to_string(keys.size() - 1) +
+                                             " keys: one polynomial of degree " +
+                                             std::to_string(keys.size() - 1) +
                                              " swings between keys (Runge's phenomenon); bezier does not");
   }
   if (s.spec.position != path::PositionMethod::Bezier)
     for (const ReadKey& k : keys)
       if (k.handles)
-        k.handles->warn(diagnostics, "ignored: handles are Bézier control points and interpolation.position is " +
-                                         std::string(path::to_string(s.spec.position)));
+        k.handles->warn(diagnostics,
+                        "ignored: handles are Bézier control points and interpolation.position is " +
+                            std::string(path::to_string(s.spec.position)));
 
   const double span = (s.spec.loop ? s.spec.duration : t_last) - t0;
   if (span * s.spec.fps + 1.0 > kMaxFrames) {
-    const std::string message = num(s.spec.fps) + " frames per second over " + num(span) + " s is more than " +
-                                num(kMaxFrames) + " frames";
+    const std::string message = num(s.spec.fps) + " frames per second over " + num(span) +
+                                " s is more than " + num(kMaxFrames) + " frames";
     if (s.fps_node) s.fps_node->fail(message);
     keys_node.fail(message + " (at the default fps of 30)");
   }
@@ -315,7 +332,8 @@ path::PathSpec read_camera_path(const YamlDocument& doc, Diagnostics& diagnostic
   return std::move(s.spec);
 }
 
-path::PathSpec parse_camera_path(std::string_view text, const std::string& display_name, Diagnostics& diagnostics) {
+path::PathSpec parse_camera_path(std::string_view text, const std::string& display_name,
+                                 Diagnostics& diagnostics) {
   return read_camera_path(YamlDocument::parse(text, display_name), diagnostics);
 }
 

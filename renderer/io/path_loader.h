@@ -17,14 +17,15 @@ namespace pathcast::io {
 path::PathSpec load_camera_path(const std::string& file, Diagnostics& diagnostics);
 
 // The same from text, as if read from a file named `display_name` (tests).
-path::PathSpec parse_camera_path(std::string_view text, const std::string& display_name, Diagnostics& diagnostics);
+path::PathSpec parse_camera_path(std::string_view text, const std::string& display_name,
+                                 Diagnostics& diagnostics);
 
 // From an already parsed document.
 path::PathSpec read_camera_path(const YamlDocument& doc, Diagnostics& diagnostics);
 
 // The limits a path must stay within so that everything derived from it
 // (frame counts, Bézier control points, Lagrange products) stays finite.
-inline constexpr double kMaxCoordinate = 1e9;   // |position|, |target|, |handle| per axis; |t| in s
-inline constexpr double kMaxFrames = 1e7;       // (t_end − t_0)·fps + 1
+inline constexpr double kMaxCoordinate = 1e9;  // |position|, |target|, |handle| per axis; |t| in s
+inline constexpr double kMaxFrames = 1e7;      // (t_end − t_0)·fps + 1
 
 }  // namespace pathcast::io

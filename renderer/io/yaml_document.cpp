@@ -1,14 +1,13 @@
 #include "io/yaml_document.h"
 
 #include <sys/stat.h>
+#include <yaml-cpp/depthguard.h>
 
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <vector>
-
-#include <yaml-cpp/depthguard.h>
 
 namespace pathcast::io {
 
@@ -22,12 +21,15 @@ std::string mib(std::size_t bytes) {
 
 [[noreturn]] void too_large(const std::string& file, std::size_t bytes, const YamlLimits& limits) {
   throw Error(ExitCode::DataError, SourceMark{file, 0, 0},
-              "file too large (" + (bytes > limits.max_bytes ? mib(bytes) : "more than " + mib(limits.max_bytes)) +
+              "file too large (" +
+                  (bytes > limits.max_bytes ? mib(bytes) : "more than " + mib(limits.max_bytes)) +
                   "): the limit for a YAML input is " + mib(limits.max_bytes));
 }
 
 std::string read_all(const std::string& path, const YamlLimits& limits) {
-  auto no_input = [&](const std::string& why) { throw Error(ExitCode::NoInput, SourceMark{path, 0, 0}, why); };
+  auto no_input = [&](const std::string& why) {
+    throw Error(ExitCode::NoInput, SourceMark{path, 0, 0}, why);
+  };
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) no_input(std::string("cannot open: ") + std::strerror(errno));
   if (S_ISDIR(st.st_mode)) no_input("cannot read: is a directory, expected a YAML file");
@@ -70,10 +72,14 @@ std::size_t first_non_text_byte(std::string_view s) {
     }
     std::size_t len;
     std::uint32_t cp;
-    if ((c & 0xe0) == 0xc0) len = 2, cp = c & 0x1f;
-    else if ((c & 0xf0) == 0xe0) len = 3, cp = c & 0x0f;
-    else if ((c & 0xf8) == 0xf0) len = 4, cp = c & 0x07;
-    else return i;
+    if ((c & 0xe0) == 0xc0)
+      len = 2, cp = c & 0x1f;
+    else if ((c & 0xf0) == 0xe0)
+      len = 3, cp = c & 0x0f;
+    else if ((c & 0xf8) == 0xf0)
+      len = 4, cp = c & 0x07;
+    else
+      return i;
     if (i + len > s.size()) return i;
     for (std::size_t k = 1; k < len; ++k) {
       const unsigned char cc = static_cast<unsigned char>(s[i + k]);
@@ -115,14 +121,16 @@ bool is_blank(std::string_view s) {
 
 }  // namespace
 
-YamlDocument::YamlDocument(std::shared_ptr<const std::string> file, std::optional<YAML::Node> root, bool blank)
+YamlDocument::YamlDocument(std::shared_ptr<const std::string> file, std::optional<YAML::Node> root,
+                           bool blank)
     : file_(std::move(file)), root_(std::move(root)), blank_(blank) {}
 
 YamlDocument YamlDocument::load_file(const std::string& path, const YamlLimits& limits) {
   return parse(read_all(path, limits), path, limits);
 }
 
-YamlDocument YamlDocument::parse(std::string_view text, const std::string& display_name, const YamlLimits& limits) {
+YamlDocument YamlDocument::parse(std::string_view text, const std::string& display_name,
+                                 const YamlLimits& limits) {
   auto file = std::make_shared<const std::string>(display_name);
   if (text.size() > limits.max_bytes) too_large(display_name, text.size(), limits);
   if (text.starts_with("\xef\xbb\xbf")) text.remove_prefix(3);  // a UTF-8 byte-order mark is allowed
@@ -139,9 +147,8 @@ YamlDocument YamlDocument::parse(std::string_view text, const std::string& displ
     docs = YAML::LoadAll(std::string(text));
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's own message for this is "bad file"; say what is wrong.
-    throw_data_error(mark_of(display_name, e.mark),
-                     "nesting too deep: YAML lists/maps nested more than " + std::to_string(e.depth() - 1) +
-                         " levels");
+    throw_data_error(mark_of(display_name, e.mark), "nesting too deep: YAML lists/maps nested more than " +
+                                                        std::to_string(e.depth() - 1) + " levels");
   } catch (const YAML::Exception& e) {
     throw_data_error(mark_of(display_name, e.mark), "invalid YAML: " + e.msg);
   }
@@ -156,8 +163,8 @@ YamlDocument YamlDocument::parse(std::string_view text, const std::string& displ
 YamlNode YamlDocument::root_map(std::string_view what) const {
   const SourceMark start{*file_, 1, 1};
   if (!root_) {
-    throw_data_error(start, std::string(blank_ ? "empty file" : "no YAML content (only comments)") + ": expected " +
-                                std::string(what));
+    throw_data_error(start, std::string(blank_ ? "empty file" : "no YAML content (only comments)") +
+                                ": expected " + std::string(what));
   }
   YamlNode root(*root_, file_, "");
   if (root.is_null()) throw_data_error(start, "empty document: expected " + std::string(what));

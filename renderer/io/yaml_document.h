@@ -5,13 +5,13 @@
 // document, and empty or comment-only files.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstddef>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <yaml-cpp/yaml.h>
 
 #include "io/yaml_node.h"
 
@@ -27,7 +27,8 @@ class YamlDocument {
   // Error(NoInput); everything else wrong → Error(DataError).
   static YamlDocument load_file(const std::string& path, const YamlLimits& limits = {});
   // Parses `text` as if read from a file called `display_name` (tests, embedded files).
-  static YamlDocument parse(std::string_view text, const std::string& display_name, const YamlLimits& limits = {});
+  static YamlDocument parse(std::string_view text, const std::string& display_name,
+                            const YamlLimits& limits = {});
 
   const std::string& file() const { return *file_; }
   bool empty() const { return !root_.has_value(); }  // no YAML content at all

@@ -19,12 +19,14 @@ YamlMap::YamlMap(const YamlNode& node, std::span<const std::string_view> allowed
   // name would only ever see the first).
   for (auto it = node.yaml().begin(); it != node.yaml().end(); ++it) {
     const YamlNode key = node.child(it->first, map_field);
-    if (!it->first.IsScalar()) throw_data_error(key.mark(), at_map("expected a key name, found " + key.describe()));
+    if (!it->first.IsScalar())
+      throw_data_error(key.mark(), at_map("expected a key name, found " + key.describe()));
     const std::string name = it->first.Scalar();
     if (const Entry* first = find_entry(name)) {
       const SourceMark m = first->key.mark();
-      throw_data_error(key.mark(), at_map("duplicate key '" + name + "' (first given at line " + std::to_string(m.line) +
-                                          ", column " + std::to_string(m.column) + ")"));
+      throw_data_error(key.mark(),
+                       at_map("duplicate key '" + name + "' (first given at line " + std::to_string(m.line) +
+                              ", column " + std::to_string(m.column) + ")"));
     }
     if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
       std::string message = "unknown key '" + name + "'";

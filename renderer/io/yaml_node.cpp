@@ -66,7 +66,8 @@ bool is_decimal(std::string_view s) {
 
 bool is_special_float(std::string_view s) {
   if (!s.empty() && (s[0] == '+' || s[0] == '-')) s.remove_prefix(1);
-  for (std::string_view w : {".inf", ".Inf", ".INF", ".nan", ".NaN", ".NAN", "inf", "nan", "infinity", "Infinity"})
+  for (std::string_view w :
+       {".inf", ".Inf", ".INF", ".nan", ".NaN", ".NAN", "inf", "nan", "infinity", "Infinity"})
     if (s == w) return true;
   return false;
 }
@@ -142,7 +143,8 @@ double YamlNode::number_or_fail(std::string_view expected) const {
   double v = 0.0;
   const auto [end, ec] = std::from_chars(first, s.data() + s.size(), v);
   if (ec == std::errc::result_out_of_range)
-    fail(("expected " + std::string(expected) + ", found '" + shown(s) + "' (outside the range of a double)"));
+    fail(
+        ("expected " + std::string(expected) + ", found '" + shown(s) + "' (outside the range of a double)"));
   if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) fail_expected(expected);
   return v;
 }

@@ -6,6 +6,8 @@
 // and throw pathcast::Error(DataError) otherwise.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -14,8 +16,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "base/error.h"
 #include "io/diagnostics.h"

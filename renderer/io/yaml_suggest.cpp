@@ -36,7 +36,8 @@ std::string lower(std::string_view s) {
 
 }  // namespace
 
-std::optional<std::string_view> nearest_name(std::string_view word, std::span<const std::string_view> candidates) {
+std::optional<std::string_view> nearest_name(std::string_view word,
+                                             std::span<const std::string_view> candidates) {
   if (word.empty()) return std::nullopt;
   const std::string w = lower(word);
   std::optional<std::string_view> best;

@@ -20,7 +20,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b);
 // most a third of the longer name away (at least 1), or that are a prefix of
 // at least 3 characters either way ("fov"→"fov_deg"). Ties go to the earlier
 // candidate.
-std::optional<std::string_view> nearest_name(std::string_view word, std::span<const std::string_view> candidates);
+std::optional<std::string_view> nearest_name(std::string_view word,
+                                             std::span<const std::string_view> candidates);
 
 // "a, b, c" — for "expected one of …".
 std::string join_names(std::span<const std::string_view> names, std::string_view separator = ", ");

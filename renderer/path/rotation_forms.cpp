@@ -15,9 +15,21 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 void half_angle(double deg, double& c, double& s) {
   const double half = 0.5 * deg;
   const double r = std::remainder(half, 360.0);  // in [-180, 180]
-  if (r == 0.0) { c = 1.0; s = 0.0; return; }
-  if (r == 90.0 || r == -90.0) { c = 0.0; s = r > 0 ? 1.0 : -1.0; return; }
-  if (r == 180.0 || r == -180.0) { c = -1.0; s = 0.0; return; }
+  if (r == 0.0) {
+    c = 1.0;
+    s = 0.0;
+    return;
+  }
+  if (r == 90.0 || r == -90.0) {
+    c = 0.0;
+    s = r > 0 ? 1.0 : -1.0;
+    return;
+  }
+  if (r == 180.0 || r == -180.0) {
+    c = -1.0;
+    s = 0.0;
+    return;
+  }
   if (std::abs(r) == 45.0 || std::abs(r) == 135.0) {
     const double h = std::sqrt(0.5);
     c = std::abs(r) == 45.0 ? h : -h;
@@ -60,7 +72,12 @@ glm::dquat quat_from_matrix(const glm::dmat3& m) {
     y = (R(1, 2) + R(2, 1)) / s;
     z = 0.25 * s;
   }
-  if (w < 0.0) { w = -w; x = -x; y = -y; z = -z; }  // one hemisphere, for reproducible output
+  if (w < 0.0) {
+    w = -w;
+    x = -x;
+    y = -y;
+    z = -z;
+  }  // one hemisphere, for reproducible output
   // Re-normalise: a matrix built from rounded vectors is orthonormal only to ~1e-16.
   const double n = std::sqrt(w * w + x * x + y * y + z * z);
   return glm::dquat(w / n, x / n, y / n, z / n);
@@ -81,8 +98,8 @@ glm::dquat quat_from_euler_deg(double yaw_deg, double pitch_deg, double roll_deg
   return q;
 }
 
-LookAt quat_look_at(const glm::dvec3& position, const glm::dvec3& target, const glm::dvec3& up, double roll_deg,
-                    double parallel_tolerance) {
+LookAt quat_look_at(const glm::dvec3& position, const glm::dvec3& target, const glm::dvec3& up,
+                    double roll_deg, double parallel_tolerance) {
   const glm::dvec3 d = target - position;
   const double dlen = glm::length(d);
   if (!(dlen > 0.0)) return {LookAtStatus::TargetAtPosition, {}};

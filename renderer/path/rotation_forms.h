@@ -38,7 +38,7 @@ struct LookAt {
 // SPEC §3: f = normalize(target − position), r = normalize(f × up), u = r × f,
 // basis columns (r, u, −f), then ·Rz(roll) — the same roll sense as Euler roll.
 // |f × û| below `parallel_tolerance` (the sine of the angle between them) is UpParallel.
-LookAt quat_look_at(const glm::dvec3& position, const glm::dvec3& target, const glm::dvec3& up, double roll_deg,
-                    double parallel_tolerance = 1e-6);
+LookAt quat_look_at(const glm::dvec3& position, const glm::dvec3& target, const glm::dvec3& up,
+                    double roll_deg, double parallel_tolerance = 1e-6);
 
 }  // namespace pathcast::path

@@ -2,10 +2,10 @@
 // and message words.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <initializer_list>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "base/error.h"
 
@@ -27,7 +27,8 @@ template <class F>
     for (const char* w : words)
       if (text.find(w) == std::string::npos)
         return ::testing::AssertionFailure() << "missing '" << w << "' in: " << text;
-    if (text.find('\n') != std::string::npos) return ::testing::AssertionFailure() << "not one line: " << text;
+    if (text.find('\n') != std::string::npos)
+      return ::testing::AssertionFailure() << "not one line: " << text;
     return ::testing::AssertionSuccess() << text;
   }
   return ::testing::AssertionFailure() << "no error thrown";

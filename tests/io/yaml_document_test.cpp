@@ -1,3 +1,6 @@
+#include "io/yaml_document.h"
+
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -5,10 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include <gtest/gtest.h>
-
 #include "expect_error.h"
-#include "io/yaml_document.h"
 
 using namespace pathcast;
 using namespace pathcast::io;
@@ -40,7 +40,8 @@ TEST(YamlDocument, ReadsAMap) {
 }
 
 TEST(YamlDocument, EmptyAndCommentOnly) {
-  EXPECT_TRUE(throws_error([] { root_of(""); }, ExitCode::DataError, "d.yaml:1:1", {"empty file", "a test map"}));
+  EXPECT_TRUE(
+      throws_error([] { root_of(""); }, ExitCode::DataError, "d.yaml:1:1", {"empty file", "a test map"}));
   EXPECT_TRUE(throws_error([] { root_of("  \n\n"); }, ExitCode::DataError, "d.yaml:1:1", {"empty file"}));
   EXPECT_TRUE(throws_error([] { root_of("# nothing\n  # here\n"); }, ExitCode::DataError, "d.yaml:1:1",
                            {"no YAML content (only comments)"}));
@@ -59,32 +60,41 @@ TEST(YamlDocument, SyntaxErrorsArePlaced) {
                            {"invalid YAML", "end of sequence flow not found"}));
   EXPECT_TRUE(throws_error([] { root_of("a: 1\n\tb: 2\n"); }, ExitCode::DataError, "d.yaml:2:1",
                            {"invalid YAML", "illegal tab"}));
-  EXPECT_TRUE(throws_error([] { root_of("a: b: c\n"); }, ExitCode::DataError, "d.yaml:1:5", {"invalid YAML"}));
+  EXPECT_TRUE(
+      throws_error([] { root_of("a: b: c\n"); }, ExitCode::DataError, "d.yaml:1:5", {"invalid YAML"}));
 }
 
 TEST(YamlDocument, DeepNestingIsNamedAsSuch) {
   const std::string deep = "a: " + std::string(1000, '[') + std::string(1000, ']') + "\n";
-  EXPECT_TRUE(throws_error([&] { root_of(deep); }, ExitCode::DataError, "d.yaml:1:2004", {"nesting too deep"}));
+  EXPECT_TRUE(
+      throws_error([&] { root_of(deep); }, ExitCode::DataError, "d.yaml:1:2004", {"nesting too deep"}));
   const std::string block = [] {
     std::string s;
     for (int i = 0; i < 600; ++i) s += std::string(2 * i, ' ') + "a:\n";
     return s;
   }();
-  EXPECT_TRUE(throws_error([&] { root_of(block); }, ExitCode::DataError, "d.yaml:499:999", {"nesting too deep"}));
+  EXPECT_TRUE(
+      throws_error([&] { root_of(block); }, ExitCode::DataError, "d.yaml:499:999", {"nesting too deep"}));
   // Well below the limit is fine.
   root_of("a: " + std::string(100, '[') + std::string(100, ']') + "\n");
 }
 
 TEST(YamlDocument, BinaryGarbageIsNotText) {
-  EXPECT_TRUE(throws_error([] { root_of(std::string("a: 1\nb: x\0y\n", 12)); }, ExitCode::DataError, "d.yaml:2:5",
-                           {"not a YAML text file", "byte 0x00"}));
-  EXPECT_TRUE(throws_error([] { root_of("a: \xff\xfe\n"); }, ExitCode::DataError, "d.yaml:1:4", {"byte 0xff"}));
-  EXPECT_TRUE(throws_error([] { root_of("a: \xc0\xaf\n"); }, ExitCode::DataError, "d.yaml:1:4", {"byte 0xc0"}));  // overlong
-  EXPECT_TRUE(throws_error([] { root_of("a: \x1b[0m\n"); }, ExitCode::DataError, "d.yaml:1:4", {"byte 0x1b"}));
+  EXPECT_TRUE(throws_error([] { root_of(std::string("a: 1\nb: x\0y\n", 12)); }, ExitCode::DataError,
+                           "d.yaml:2:5", {"not a YAML text file", "byte 0x00"}));
+  EXPECT_TRUE(
+      throws_error([] { root_of("a: \xff\xfe\n"); }, ExitCode::DataError, "d.yaml:1:4", {"byte 0xff"}));
+  EXPECT_TRUE(throws_error([] { root_of("a: \xc0\xaf\n"); }, ExitCode::DataError, "d.yaml:1:4",
+                           {"byte 0xc0"}));  // overlong
+  EXPECT_TRUE(
+      throws_error([] { root_of("a: \x1b[0m\n"); }, ExitCode::DataError, "d.yaml:1:4", {"byte 0x1b"}));
   // UTF-8 text, a BOM and CRLF line ends are fine.
-  root_of("\xef\xbb\xbf" "a: \"\xc3\xa9t\xc3\xa9\"\r\nb: 1\r\n");
+  root_of(
+      "\xef\xbb\xbf"
+      "a: \"\xc3\xa9t\xc3\xa9\"\r\nb: 1\r\n");
   // Columns count characters, not bytes.
-  EXPECT_TRUE(throws_error([] { root_of("a: \xc3\xa9\x01\n"); }, ExitCode::DataError, "d.yaml:1:5", {"byte 0x01"}));
+  EXPECT_TRUE(
+      throws_error([] { root_of("a: \xc3\xa9\x01\n"); }, ExitCode::DataError, "d.yaml:1:5", {"byte 0x01"}));
 }
 
 TEST(YamlDocument, OneDocumentPerFile) {
@@ -96,11 +106,11 @@ TEST(YamlDocument, SizeLimit) {
   YamlLimits small;
   small.max_bytes = 64;
   root_of("a: 1\n", small);
-  EXPECT_TRUE(throws_error([&] { root_of("a: " + std::string(100, '1') + "\n", small); }, ExitCode::DataError, "d.yaml",
-                           {"file too large", "limit"}));
+  EXPECT_TRUE(throws_error([&] { root_of("a: " + std::string(100, '1') + "\n", small); }, ExitCode::DataError,
+                           "d.yaml", {"file too large", "limit"}));
   const auto p = temp_file("big.yaml", "a: " + std::string(100, '1') + "\n");
-  EXPECT_TRUE(throws_error([&] { YamlDocument::load_file(p.string(), small); }, ExitCode::DataError, p.string(),
-                           {"file too large"}));
+  EXPECT_TRUE(throws_error([&] { YamlDocument::load_file(p.string(), small); }, ExitCode::DataError,
+                           p.string(), {"file too large"}));
   std::filesystem::remove(p);
 }
 

@@ -1,10 +1,11 @@
-#include <string>
+#include "io/yaml_map.h"
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "expect_error.h"
 #include "io/yaml_document.h"
-#include "io/yaml_map.h"
 
 using namespace pathcast;
 using namespace pathcast::io;
@@ -36,10 +37,16 @@ TEST(YamlMap, FindsKeysAndNamesChildren) {
 
 TEST(YamlMap, DuplicateKeyIsReportedAtItsSecondOccurrence) {
   // yaml-cpp would silently keep the first value.
-  EXPECT_TRUE(throws_error([] { read("a: 1\nb: 2\na: 3\n", {"a", "b"}); }, ExitCode::DataError, "m.yaml:3:1",
-                           {"duplicate key 'a'", "first given at line 1, column 1"}));
-  EXPECT_TRUE(throws_error([] { read("{a: 1, b: 2, a: 3}", {"a", "b"}); }, ExitCode::DataError, "m.yaml:1:14",
-                           {"duplicate key 'a'"}));
+  EXPECT_TRUE(throws_error(
+      [] {
+        read("a: 1\nb: 2\na: 3\n", {"a", "b"});
+      },
+      ExitCode::DataError, "m.yaml:3:1", {"duplicate key 'a'", "first given at line 1, column 1"}));
+  EXPECT_TRUE(throws_error(
+      [] {
+        read("{a: 1, b: 2, a: 3}", {"a", "b"});
+      },
+      ExitCode::DataError, "m.yaml:1:14", {"duplicate key 'a'"}));
   // Nested maps name their path.
   EXPECT_TRUE(throws_error(
       [] {
@@ -50,10 +57,16 @@ TEST(YamlMap, DuplicateKeyIsReportedAtItsSecondOccurrence) {
 }
 
 TEST(YamlMap, UnknownKeySuggestsTheNearestName) {
-  EXPECT_TRUE(throws_error([] { read("postion: [0, 0, 0]\n", {"t", "position"}); }, ExitCode::DataError, "m.yaml:1:1",
-                           {"unknown key 'postion' (did you mean 'position'?)"}));
-  EXPECT_TRUE(throws_error([] { read("a: 1\nzzz: 2\n", {"a", "b"}); }, ExitCode::DataError, "m.yaml:2:1",
-                           {"unknown key 'zzz' (expected one of a, b)"}));
+  EXPECT_TRUE(throws_error(
+      [] {
+        read("postion: [0, 0, 0]\n", {"t", "position"});
+      },
+      ExitCode::DataError, "m.yaml:1:1", {"unknown key 'postion' (did you mean 'position'?)"}));
+  EXPECT_TRUE(throws_error(
+      [] {
+        read("a: 1\nzzz: 2\n", {"a", "b"});
+      },
+      ExitCode::DataError, "m.yaml:2:1", {"unknown key 'zzz' (expected one of a, b)"}));
 }
 
 TEST(YamlMap, ProblemsComeInDocumentOrder) {
@@ -76,5 +89,6 @@ TEST(YamlMap, NonScalarKeysAndNonMaps) {
 TEST(YamlMap, MissingRequiredKeyIsReportedAtTheMap) {
   const YamlMap m = read("x:\n  p: 1\n", {"x"});
   const YamlMap x(m.get("x"), {"p", "q"});
-  EXPECT_TRUE(throws_error([&] { x.get("q"); }, ExitCode::DataError, "m.yaml:2:3", {"x: missing required key 'q'"}));
+  EXPECT_TRUE(
+      throws_error([&] { x.get("q"); }, ExitCode::DataError, "m.yaml:2:3", {"x: missing required key 'q'"}));
 }

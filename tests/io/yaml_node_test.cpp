@@ -1,7 +1,7 @@
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "expect_error.h"
 #include "io/yaml_document.h"
@@ -53,7 +53,8 @@ TEST(YamlNode, NonFiniteNumbersAreErrors) {
   EXPECT_TRUE(throws_error([&] { big.number(); }, ExitCode::DataError, "doc.yaml:1:4",
                            {"v: expected a finite number", "1e999", "outside the range of a double"}));
   const YamlNode neg = value_of("v: -1e999");
-  EXPECT_TRUE(throws_error([&] { neg.number(); }, ExitCode::DataError, "doc.yaml:1:4", {"outside the range"}));
+  EXPECT_TRUE(
+      throws_error([&] { neg.number(); }, ExitCode::DataError, "doc.yaml:1:4", {"outside the range"}));
 }
 
 TEST(YamlNode, WrongTypesForNumbers) {
@@ -65,10 +66,14 @@ TEST(YamlNode, WrongTypesForNumbers) {
                            {"found a list of 2 items"}));
   EXPECT_TRUE(throws_error([] { value_of("v: {a: 1}").number(); }, ExitCode::DataError, "doc.yaml:1:4",
                            {"found a map"}));
-  EXPECT_TRUE(throws_error([] { value_of("v:").number(); }, ExitCode::DataError, "doc.yaml:1:1", {"found nothing (null)"}));
-  EXPECT_TRUE(throws_error([] { value_of("v: 0x10").number(); }, ExitCode::DataError, "doc.yaml:1:4", {"'0x10'"}));
-  EXPECT_TRUE(throws_error([] { value_of("v: 1_000").number(); }, ExitCode::DataError, "doc.yaml:1:4", {"'1_000'"}));
-  EXPECT_TRUE(throws_error([] { value_of("v: 1.5.2").number(); }, ExitCode::DataError, "doc.yaml:1:4", {"'1.5.2'"}));
+  EXPECT_TRUE(throws_error([] { value_of("v:").number(); }, ExitCode::DataError, "doc.yaml:1:1",
+                           {"found nothing (null)"}));
+  EXPECT_TRUE(
+      throws_error([] { value_of("v: 0x10").number(); }, ExitCode::DataError, "doc.yaml:1:4", {"'0x10'"}));
+  EXPECT_TRUE(
+      throws_error([] { value_of("v: 1_000").number(); }, ExitCode::DataError, "doc.yaml:1:4", {"'1_000'"}));
+  EXPECT_TRUE(
+      throws_error([] { value_of("v: 1.5.2").number(); }, ExitCode::DataError, "doc.yaml:1:4", {"'1.5.2'"}));
 }
 
 TEST(YamlNode, NumberWithCondition) {
@@ -98,8 +103,8 @@ TEST(YamlNode, Booleans) {
   EXPECT_FALSE(value_of("v: false").boolean());
   EXPECT_FALSE(value_of("v: FALSE").boolean());
   for (const char* s : {"yes", "no", "on", "1", "'true'"})
-    EXPECT_TRUE(throws_error([&] { value_of(std::string("v: ") + s).boolean(); }, ExitCode::DataError, "doc.yaml:1:4",
-                             {"v: expected true or false, found"}))
+    EXPECT_TRUE(throws_error([&] { value_of(std::string("v: ") + s).boolean(); }, ExitCode::DataError,
+                             "doc.yaml:1:4", {"v: expected true or false, found"}))
         << s;
 }
 
@@ -110,13 +115,13 @@ TEST(YamlNode, FixedLengthLists) {
   EXPECT_EQ(a[2], 300.0);
   EXPECT_TRUE(throws_error([] { value_of("v: [1, 2]").numbers<3>(); }, ExitCode::DataError, "doc.yaml:1:4",
                            {"v: expected a list of 3 numbers, found a list of 2 items"}));
-  EXPECT_TRUE(throws_error([] { value_of("v: [1, 2, 3, 4]").numbers<3>(); }, ExitCode::DataError, "doc.yaml:1:4",
-                           {"found a list of 4 items"}));
+  EXPECT_TRUE(throws_error([] { value_of("v: [1, 2, 3, 4]").numbers<3>(); }, ExitCode::DataError,
+                           "doc.yaml:1:4", {"found a list of 4 items"}));
   EXPECT_TRUE(throws_error([] { value_of("v: 5").numbers<3>(); }, ExitCode::DataError, "doc.yaml:1:4",
                            {"expected a list of 3 numbers, found '5'"}));
   // The element is named and placed.
-  EXPECT_TRUE(throws_error([] { value_of("v: [1, .nan, 3]").numbers<3>(); }, ExitCode::DataError, "doc.yaml:1:8",
-                           {"v[1]: expected a finite number, found '.nan'"}));
+  EXPECT_TRUE(throws_error([] { value_of("v: [1, .nan, 3]").numbers<3>(); }, ExitCode::DataError,
+                           "doc.yaml:1:8", {"v[1]: expected a finite number, found '.nan'"}));
   EXPECT_TRUE(throws_error([] { value_of("v:\n  - 1\n  - 2\n  - x\n").numbers<3>(); }, ExitCode::DataError,
                            "doc.yaml:4:5", {"v[2]: expected a finite number, found 'x'"}));
 }
@@ -125,8 +130,9 @@ TEST(YamlNode, Choice) {
   constexpr std::array<std::string_view, 3> names = {"slerp", "squad", "squad-uniform"};
   EXPECT_EQ(value_of("v: squad").choice(names), 1u);
   EXPECT_EQ(value_of("v: squad-uniform").choice(names), 2u);
-  EXPECT_TRUE(throws_error([&] { value_of("v: sqaud").choice(names); }, ExitCode::DataError, "doc.yaml:1:4",
-                           {"v: expected one of slerp, squad, squad-uniform, found 'sqaud' (did you mean 'squad'?)"}));
+  EXPECT_TRUE(throws_error(
+      [&] { value_of("v: sqaud").choice(names); }, ExitCode::DataError, "doc.yaml:1:4",
+      {"v: expected one of slerp, squad, squad-uniform, found 'sqaud' (did you mean 'squad'?)"}));
   EXPECT_TRUE(throws_error([&] { value_of("v: cubic").choice(names); }, ExitCode::DataError, "doc.yaml:1:4",
                            {"expected one of slerp, squad, squad-uniform, found 'cubic'"}));
 }

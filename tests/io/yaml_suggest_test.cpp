@@ -1,9 +1,9 @@
-#include <array>
-#include <string_view>
+#include "io/yaml_suggest.h"
 
 #include <gtest/gtest.h>
 
-#include "io/yaml_suggest.h"
+#include <array>
+#include <string_view>
 
 using namespace pathcast::io;
 
@@ -12,10 +12,10 @@ TEST(EditDistance, ClosedCases) {
   EXPECT_EQ(edit_distance("abc", ""), 3u);
   EXPECT_EQ(edit_distance("", "abc"), 3u);
   EXPECT_EQ(edit_distance("position", "position"), 0u);
-  EXPECT_EQ(edit_distance("postion", "position"), 1u);   // deletion
-  EXPECT_EQ(edit_distance("possition", "position"), 1u); // insertion
-  EXPECT_EQ(edit_distance("pisition", "position"), 1u);  // substitution
-  EXPECT_EQ(edit_distance("psoition", "position"), 1u);  // adjacent transposition
+  EXPECT_EQ(edit_distance("postion", "position"), 1u);    // deletion
+  EXPECT_EQ(edit_distance("possition", "position"), 1u);  // insertion
+  EXPECT_EQ(edit_distance("pisition", "position"), 1u);   // substitution
+  EXPECT_EQ(edit_distance("psoition", "position"), 1u);   // adjacent transposition
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
   EXPECT_EQ(edit_distance("squad", "slerp"), 4u);
   // Symmetric.
@@ -23,11 +23,12 @@ TEST(EditDistance, ClosedCases) {
 }
 
 TEST(NearestName, SuggestsTheIntendedKey) {
-  constexpr std::array<std::string_view, 6> keys = {"t", "frame", "position", "look_at", "fov_deg", "quat_wxyz"};
+  constexpr std::array<std::string_view, 6> keys = {"t",       "frame",   "position",
+                                                    "look_at", "fov_deg", "quat_wxyz"};
   EXPECT_EQ(nearest_name("postion", keys), "position");
   EXPECT_EQ(nearest_name("lookat", keys), "look_at");
   EXPECT_EQ(nearest_name("Position", keys), "position");  // case
-  EXPECT_EQ(nearest_name("fov", keys), "fov_deg");         // prefix
+  EXPECT_EQ(nearest_name("fov", keys), "fov_deg");        // prefix
   EXPECT_EQ(nearest_name("quat", keys), "quat_wxyz");
   EXPECT_EQ(nearest_name("frames", keys), "frame");
   EXPECT_FALSE(nearest_name("banana", keys).has_value());

@@ -1,12 +1,11 @@
 // Orientation forms of SPEC §3 against closed forms.
-#include <cmath>
-#include <random>
+#include "path/rotation_forms.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <glm/gtc/quaternion.hpp>
-
-#include "path/rotation_forms.h"
+#include <random>
 
 using namespace pathcast::path;
 
@@ -22,17 +21,24 @@ void expect_vec(const glm::dvec3& a, const glm::dvec3& b, double tol = 1e-15) {
 
 // Same rotation: q and -q are one rotation.
 void expect_same_rotation(const glm::dquat& a, const glm::dquat& b, double tol = 1e-14) {
-  EXPECT_NEAR(std::abs(glm::dot(a, b)), 1.0, tol) << "a=(" << a.w << "," << a.x << "," << a.y << "," << a.z
-                                                  << ") b=(" << b.w << "," << b.x << "," << b.y << "," << b.z << ")";
+  EXPECT_NEAR(std::abs(glm::dot(a, b)), 1.0, tol)
+      << "a=(" << a.w << "," << a.x << "," << a.y << "," << a.z << ") b=(" << b.w << "," << b.x << "," << b.y
+      << "," << b.z << ")";
 }
 
 glm::dvec3 forward(const glm::dquat& q) { return q * glm::dvec3(0, 0, -1); }
 glm::dvec3 right(const glm::dquat& q) { return q * glm::dvec3(1, 0, 0); }
 glm::dvec3 up(const glm::dquat& q) { return q * glm::dvec3(0, 1, 0); }
 
-glm::dmat3 rot_x(double a) { return glm::dmat3(1, 0, 0, 0, std::cos(a), std::sin(a), 0, -std::sin(a), std::cos(a)); }
-glm::dmat3 rot_y(double a) { return glm::dmat3(std::cos(a), 0, -std::sin(a), 0, 1, 0, std::sin(a), 0, std::cos(a)); }
-glm::dmat3 rot_z(double a) { return glm::dmat3(std::cos(a), std::sin(a), 0, -std::sin(a), std::cos(a), 0, 0, 0, 1); }
+glm::dmat3 rot_x(double a) {
+  return glm::dmat3(1, 0, 0, 0, std::cos(a), std::sin(a), 0, -std::sin(a), std::cos(a));
+}
+glm::dmat3 rot_y(double a) {
+  return glm::dmat3(std::cos(a), 0, -std::sin(a), 0, 1, 0, std::sin(a), 0, std::cos(a));
+}
+glm::dmat3 rot_z(double a) {
+  return glm::dmat3(std::cos(a), std::sin(a), 0, -std::sin(a), std::cos(a), 0, 0, 0, 1);
+}
 
 }  // namespace
 
@@ -110,9 +116,11 @@ TEST(RotationForms, LookAtFromPlusZTowardTheOriginIsIdentity) {
 
 TEST(RotationForms, LookAtAgreesWithEuler) {
   // From +X toward the origin is a yaw of 90°.
-  expect_same_rotation(quat_look_at({4, 0, 0}, {0, 0, 0}, {0, 1, 0}, 0.0).orientation, quat_from_euler_deg(90, 0, 0));
+  expect_same_rotation(quat_look_at({4, 0, 0}, {0, 0, 0}, {0, 1, 0}, 0.0).orientation,
+                       quat_from_euler_deg(90, 0, 0));
   // Looking down at 45° from +Z: pitch −45°.
-  expect_same_rotation(quat_look_at({0, 3, 3}, {0, 0, 0}, {0, 1, 0}, 0.0).orientation, quat_from_euler_deg(0, -45, 0));
+  expect_same_rotation(quat_look_at({0, 3, 3}, {0, 0, 0}, {0, 1, 0}, 0.0).orientation,
+                       quat_from_euler_deg(0, -45, 0));
   // Roll has the same sense in both forms.
   for (double roll : {30.0, -75.0, 180.0})
     expect_same_rotation(quat_look_at({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, roll).orientation,
@@ -138,11 +146,15 @@ TEST(RotationForms, LookAtBasisProperties) {
 
 TEST(RotationForms, LookAtDegenerateCases) {
   EXPECT_EQ(quat_look_at({1, 2, 3}, {1, 2, 3}, {0, 1, 0}, 0).status, LookAtStatus::TargetAtPosition);
-  EXPECT_EQ(quat_look_at({0, 5, 0}, {0, 0, 0}, {0, 1, 0}, 0).status, LookAtStatus::UpParallel);   // straight down
-  EXPECT_EQ(quat_look_at({0, 0, 0}, {0, 5, 0}, {0, 1, 0}, 0).status, LookAtStatus::UpParallel);   // straight up
-  EXPECT_EQ(quat_look_at({0, 0, 0}, {1e-9, 5, 0}, {0, 1, 0}, 0).status, LookAtStatus::UpParallel);  // within 1e-6
+  EXPECT_EQ(quat_look_at({0, 5, 0}, {0, 0, 0}, {0, 1, 0}, 0).status,
+            LookAtStatus::UpParallel);  // straight down
+  EXPECT_EQ(quat_look_at({0, 0, 0}, {0, 5, 0}, {0, 1, 0}, 0).status,
+            LookAtStatus::UpParallel);  // straight up
+  EXPECT_EQ(quat_look_at({0, 0, 0}, {1e-9, 5, 0}, {0, 1, 0}, 0).status,
+            LookAtStatus::UpParallel);  // within 1e-6
   EXPECT_EQ(quat_look_at({0, 0, 0}, {1e-3, 5, 0}, {0, 1, 0}, 0).status, LookAtStatus::Ok);
   EXPECT_EQ(quat_look_at({0, 0, 5}, {0, 0, 0}, {0, 0, 0}, 0).status, LookAtStatus::UpIsZero);
   // A non-unit up is normalised, not rejected.
-  expect_same_rotation(quat_look_at({0, 0, 5}, {0, 0, 0}, {0, 1e-3, 0}, 0).orientation, glm::dquat(1, 0, 0, 0));
+  expect_same_rotation(quat_look_at({0, 0, 5}, {0, 0, 0}, {0, 1e-3, 0}, 0).orientation,
+                       glm::dquat(1, 0, 0, 0));
 }
