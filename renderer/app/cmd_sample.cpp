@@ -34,9 +34,12 @@ struct SampleOptions {
 
 constexpr const char* kCsvHeader = "frame,t,px,py,pz,qw,qx,qy,qz,fov_deg,speed,angular_speed";
 
+// Shortest round-trip text; whole numbers without an exponent.
 std::string shortest(double v) {
   char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  const bool whole = std::abs(v) < 1e15 && v == std::trunc(v);
+  const auto r = whole ? std::to_chars(buf, buf + sizeof buf, static_cast<long long>(v))
+                       : std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
 }
 
@@ -86,10 +89,15 @@ struct Sample {
 };
 
 Sample sample_at(const path::CameraPath& camera, int frame, double t) {
+  Sample s{frame, t, camera.pose_at(t), 0.0, 0.0};
+  // Outside its time range the pose is held (SPEC §4): it does not move.
+  if (t < camera.start_time() || t > camera.end_time()) return s;
   // SPEC §4: at a key the right-hand limit, at the end time the left-hand one.
   const path::Side side = t >= camera.end_time() ? path::Side::Left : path::Side::Right;
   const path::Motion m = camera.motion_at(t, side);
-  return {frame, t, camera.pose_at(t), glm::length(m.velocity), glm::length(m.omega)};
+  s.speed = glm::length(m.velocity);
+  s.angular_speed = glm::length(m.omega);
+  return s;
 }
 
 void print_csv_row(const Sample& s) {
@@ -121,20 +129,23 @@ int run_sample(const SampleOptions& o) {
   std::vector<double> times;
   if (times_given) times = parse_times(o.times);
 
+  // Every flag is checked before the file is read: a usage error is 64
+  // whatever the file holds.
+  std::optional<path::OrientationMethod> orientation_flag;
+  if (!o.orientation.empty())
+    orientation_flag =
+        parse_method<path::OrientationMethod>("--orientation", o.orientation, path::parse_orientation_method,
+                                              {"slerp", "squad", "squad-uniform"}, "c2-spline");
+  std::optional<path::PositionMethod> position_flag;
+  if (!o.position.empty())
+    position_flag = parse_method<path::PositionMethod>("--position", o.position, path::parse_position_method,
+                                                       {"linear", "bezier", "lagrange"}, "");
+
   io::Diagnostics diagnostics;
   path::PathSpec spec = io::load_camera_path(o.path, diagnostics);
   diagnostics.print(stderr);
-
-  const path::OrientationMethod orientation =
-      o.orientation.empty() ? spec.orientation
-                            : parse_method<path::OrientationMethod>(
-                                  "--orientation", o.orientation, path::parse_orientation_method,
-                                  {"slerp", "squad", "squad-uniform"}, "c2-spline");
-  const path::PositionMethod position =
-      o.position.empty()
-          ? spec.position
-          : parse_method<path::PositionMethod>("--position", o.position, path::parse_position_method,
-                                               {"linear", "bezier", "lagrange"}, "");
+  const path::OrientationMethod orientation = orientation_flag.value_or(spec.orientation);
+  const path::PositionMethod position = position_flag.value_or(spec.position);
   if (position == path::PositionMethod::Lagrange && spec.loop)
     throw_usage_error("--position lagrange cannot close a loop (it is one polynomial through all keys); " +
                       o.path + " has 'loop: true'");
@@ -213,7 +224,9 @@ Command add_sample_command(CLI::App& cli) {
       "Columns: frame (0-based frame number; with --times the index of the time), t (seconds),\n"
       "px py pz (camera position), qw qx qy qz (unit quaternion, camera -> world; the camera looks\n"
       "down its -Z), fov_deg (vertical field of view), speed (scene units/s), angular_speed (rad/s).\n"
-      "Numbers are printed in full double precision. At a key, speeds are the right-hand limit.\n"
+      "Numbers are printed in full double precision. At a key, speeds are the right-hand limit\n"
+      "(the left-hand one at the end); before the first key and after the end the pose is held\n"
+      "and the speeds are 0.\n"
       "\n"
       "Examples:\n"
       "  pathcast sample paths/orbit.yaml                   every frame at the file's fps\n"
@@ -221,7 +234,7 @@ Command add_sample_command(CLI::App& cli) {
       "  pathcast sample paths/orbit.yaml --times 0,2.5,8   exactly these times\n"
       "  pathcast sample paths/flythrough.yaml --orientation slerp --format json\n"
       "\n"
-      "Exit status: 0 ok, 64 bad command line, 65 bad path file, 66 path file missing.");
+      "Exit status: 0 ok, 64 bad command line, 65 bad path file, 66 path file missing.\n");
   return {sub, [o] { return run_sample(*o); }};
 }
 

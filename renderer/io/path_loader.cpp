@@ -25,17 +25,19 @@ constexpr std::array<std::string_view, 11> kKeyKeys = {"t",         "frame",    
                                                        "euler_deg", "fov_deg",  "handles"};
 constexpr std::array<std::string_view, 4> kOrientationForms = {"look_at", "quat_wxyz", "quat_xyzw",
                                                                "euler_deg"};
-constexpr std::array<std::string_view, 4> kOrientationNames = {"slerp", "squad", "squad-uniform",
-                                                               "c2-spline"};
+constexpr std::array<std::string_view, 3> kOrientationNames = {"slerp", "squad", "squad-uniform"};
 constexpr std::array<std::string_view, 3> kPositionNames = {"linear", "bezier", "lagrange"};
-constexpr std::array<std::string_view, 2> kTimingNames = {"keys", "constant-speed"};
+constexpr std::array<std::string_view, 1> kTimingNames = {"keys"};
 constexpr double kMinQuatNorm = 1e-6;  // SPEC §3
 constexpr int kLagrangeWarnKeys = 10;  // SPEC §3: Runge's phenomenon above this
 
-// Shortest text that reads back as the same double.
+// Shortest text that reads back as the same double; whole numbers without
+// an exponent ("1000000", not "1e+06").
 std::string num(double v) {
   char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  const bool whole = std::abs(v) < 1e15 && v == std::trunc(v);
+  const auto r = whole ? std::to_chars(buf, buf + sizeof buf, static_cast<long long>(v))
+                       : std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
 }
 
@@ -229,7 +231,7 @@ Settings read_settings(const YamlMap& top) {
     s.spec.duration =
         s.duration_node->number(in_range, "a time in seconds (a finite number of magnitude at most 1e9)");
   } else if (s.spec.loop) {
-    s.loop_node->fail("'loop: true' needs 'duration:', the time at which key 0 recurs");
+    s.loop_node->fail("true needs 'duration:' (the time at which key 0 recurs)");
   }
   if (top.has("ease"))
     fail_at(
@@ -242,19 +244,21 @@ Settings read_settings(const YamlMap& top) {
   }
   if (auto in = top.find("interpolation")) {
     const YamlMap interp(*in, {"orientation", "position", "timing"});
+    // SPEC §4 names c2-spline and constant-speed; they come with later issues.
+    auto not_yet = [](const YamlNode& n, std::string_view name, std::string_view instead) {
+      if (n.is_scalar() && n.yaml().Scalar() == name)
+        n.fail("'" + std::string(name) + "' is not available yet in this version of pathcast: expected " +
+               std::string(instead));
+    };
     if (auto o = interp.find("orientation")) {
-      const std::size_t i = o->choice(kOrientationNames);
-      if (kOrientationNames[i] == "c2-spline")
-        o->fail(
-            "'c2-spline' is not available yet in this version of pathcast: expected slerp, squad or "
-            "squad-uniform");
-      s.spec.orientation = *path::parse_orientation_method(kOrientationNames[i]);
+      not_yet(*o, "c2-spline", "slerp, squad or squad-uniform");
+      s.spec.orientation = *path::parse_orientation_method(kOrientationNames[o->choice(kOrientationNames)]);
     }
     if ((s.position_node = interp.find("position")))
       s.spec.position = *path::parse_position_method(kPositionNames[s.position_node->choice(kPositionNames)]);
     if (auto t = interp.find("timing")) {
-      if (kTimingNames[t->choice(kTimingNames)] == "constant-speed")
-        t->fail("'constant-speed' is not available yet in this version of pathcast: expected keys");
+      not_yet(*t, "constant-speed", "keys");
+      t->choice(kTimingNames);
     }
   }
   return s;
@@ -285,6 +289,7 @@ path::PathSpec read_camera_path(const YamlDocument& doc, Diagnostics& diagnostic
   Settings s = read_settings(top);
 
   const YamlNode keys_node = top.get("keys");
+  if (!keys_node.is_list()) keys_node.fail_expected("a list of at least 2 keys");
   const std::vector<YamlNode> items = keys_node.items();
   if (items.size() < 2) keys_node.fail_expected("a list of at least 2 keys");
   std::vector<ReadKey> keys;

@@ -1,0 +1,23 @@
+// Runs the built `pathcast` binary (env PATHCAST_EXE, set by ctest) with
+// arguments and captures its exit status, stdout and stderr.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace pathcast::testing {
+
+struct RunResult {
+  int status = -1;  // exit status, or 128 + signal
+  std::string out, err;
+};
+
+RunResult run_pathcast(const std::vector<std::string>& args);
+
+// Lines of `text` (without their '\n').
+std::vector<std::string> lines_of(const std::string& text);
+
+// A scratch directory for this test binary under the build tree.
+std::string scratch_dir();
+
+}  // namespace pathcast::testing

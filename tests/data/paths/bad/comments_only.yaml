@@ -1,0 +1,2 @@
+# A camera path file with nothing in it
+# but comments.

@@ -1,0 +1,2 @@
+camera-path: 1
+keys: été

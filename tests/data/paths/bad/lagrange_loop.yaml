@@ -1,0 +1,12 @@
+camera-path: 1
+loop: true
+duration: 3
+interpolation:
+  position: lagrange
+keys:
+  - t: 0
+    position: [0, 0, 0]
+    look_at: [0, 0, -1]
+  - t: 1
+    position: [0, 0, 1]
+    look_at: [0, 0, -1]

@@ -1,0 +1,9 @@
+camera-path: 1
+keys:
+  - t: 0
+    position: [0, 0, 0]
+    look_at: [0, 0, -1]
+  - t: 1
+    position: [0, 0, 1]
+    euler_deg: {yaw: 0, pitch: 0, roll: 0}
+    roll_deg: 15

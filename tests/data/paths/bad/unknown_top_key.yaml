@@ -1,0 +1,10 @@
+camera-path: 1
+interpolaton:
+  orientation: slerp
+keys:
+  - t: 0
+    position: [0, 0, 0]
+    look_at: [0, 0, -1]
+  - t: 1
+    position: [0, 0, 1]
+    look_at: [0, 0, -1]

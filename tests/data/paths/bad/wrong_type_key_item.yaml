@@ -1,0 +1,6 @@
+camera-path: 1
+keys:
+  - t: 0
+    position: [0, 0, 0]
+    look_at: [0, 0, -1]
+  - 7
