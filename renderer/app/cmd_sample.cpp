@@ -1,6 +1,7 @@
 // pathcast sample PATH: the interpolated camera pose at frame times (or at
 // given times) as CSV or JSON (SPEC §8) — for plotting a path, checking it
 // before a long render, or comparing interpolation methods.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -149,6 +150,14 @@ int run_sample(const SampleOptions& o) {
   if (position == path::PositionMethod::Lagrange && spec.loop)
     throw_usage_error("--position lagrange cannot close a loop (it is one polynomial through all keys); " +
                       o.path + " has 'loop: true'");
+  // The file's own methods were warned about by the loader; these are the
+  // same warnings for methods chosen on the command line (SPEC §3).
+  const bool has_handles = std::any_of(spec.keys.begin(), spec.keys.end(),
+                                       [](const path::Keyframe& k) { return k.handles.in || k.handles.out; });
+  if (position_flag && position != path::PositionMethod::Bezier &&
+      spec.position == path::PositionMethod::Bezier && has_handles)
+    std::fprintf(stderr, "pathcast: warning: --position %s ignores the Bézier handles in %s\n",
+                 std::string(path::to_string(position)).c_str(), o.path.c_str());
   if (position != spec.position && position == path::PositionMethod::Lagrange && spec.keys.size() > 10)
     std::fprintf(
         stderr,

@@ -214,6 +214,15 @@ TEST(SampleWarnings, PrintedOnStderrWithTheirPlace) {
       << lines[0];
 }
 
+TEST(SampleWarnings, CommandLineMethodThatIgnoresHandles) {
+  // flythrough.yaml has handles and uses bezier; --position linear ignores them.
+  const auto r = run_pathcast({"sample", kFly, "--fps", "1", "--position", "linear"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "pathcast: warning: --position linear ignores the Bézier handles in " + kFly + "\n");
+  const auto b = run_pathcast({"sample", kFly, "--fps", "1", "--position", "bezier"});
+  EXPECT_EQ(b.err, "");
+}
+
 TEST(SampleExamples, EveryExampleSamplesCleanly) {
   for (const auto& e : std::filesystem::directory_iterator(kSource / "paths")) {
     if (e.path().extension() != ".yaml") continue;
