@@ -8,6 +8,10 @@
 #     quat_wxyz and quat_xyzw;
 #   - a key given by `frame:` instead of `t:` (needs the explicit fps);
 #   - a field-of-view change (zooming in and out) and explicit Bézier handles.
+#     Handles are absolute points. To keep the velocity continuous through a
+#     key, put `in` and `out` on one line through it, at distances in the
+#     ratio of the two segments' durations (here 3 s before, 1 s after, so
+#     `out` is a third as far from the key as `in`).
 #
 # Try:  pathcast sample paths/flythrough.yaml --fps 2
 #       pathcast sample paths/flythrough.yaml --orientation squad-uniform --fps 2
@@ -28,7 +32,7 @@ keys:
     position: [2, 2.8, 0]
     quat_wxyz: [0.9659258, 0, 0.2588190, 0]   # yaw 30°: looking −Z, a little to the left
     fov_deg: 50
-    handles: {in: [0.5, 2.9, 2], out: [3, 2.7, -1.5]}
+    handles: {in: [0.5, 2.8, 1.5], out: [2.5, 2.8, -0.5]}   # 1.5 and 0.5 along (1, 0, -1)
   - t: 5.5                                # a quick bank while zooming in on a detail
     position: [4, 1.2, -4]
     look_at: [1, 1, -8]
