@@ -42,12 +42,12 @@ std::string scratch_dir() {
   return scratch.dir.string();
 }
 
-RunResult run_pathcast(const std::vector<std::string>& args) {
+RunResult run_pathcast(const std::vector<std::string>& args, const std::string& stdout_path) {
   const char* exe = std::getenv("PATHCAST_EXE");
   if (!exe || !*exe) throw std::runtime_error("PATHCAST_EXE is not set (run the tests through ctest)");
   static std::atomic<int> counter{0};
   const std::string base = scratch_dir() + "/run" + std::to_string(counter++);
-  const std::string out_path = base + ".out", err_path = base + ".err";
+  const std::string out_path = stdout_path.empty() ? base + ".out" : stdout_path, err_path = base + ".err";
 
   std::vector<std::string> argv_text{exe};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
@@ -70,9 +70,11 @@ RunResult run_pathcast(const std::vector<std::string>& args) {
   }
   RunResult r;
   r.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus);
-  r.out = slurp(out_path);
+  if (stdout_path.empty()) {
+    r.out = slurp(out_path);
+    std::filesystem::remove(out_path);
+  }
   r.err = slurp(err_path);
-  std::filesystem::remove(out_path);
   std::filesystem::remove(err_path);
   return r;
 }

@@ -12,7 +12,9 @@ struct RunResult {
   std::string out, err;
 };
 
-RunResult run_pathcast(const std::vector<std::string>& args);
+// `stdout_path`, when given, receives stdout instead of a capture file
+// (e.g. /dev/full); `out` is then empty.
+RunResult run_pathcast(const std::vector<std::string>& args, const std::string& stdout_path = "");
 
 // Lines of `text` (without their '\n').
 std::vector<std::string> lines_of(const std::string& text);

@@ -277,3 +277,10 @@ TEST(SampleUsage, HelpExplainsTheCommand) {
                         "Columns:", "Examples:", "angular_speed", "Exit status"})
     EXPECT_NE(r.out.find(w), std::string::npos) << w;
 }
+
+TEST(SampleOutput, FullDiskIsCantCreate) {
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const auto r = run_pathcast({"sample", kOrbit}, "/dev/full");
+  EXPECT_EQ(r.status, 73);
+  EXPECT_EQ(r.err, "pathcast: cannot write the samples to standard output: No space left on device\n");
+}
