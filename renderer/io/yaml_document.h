@@ -3,6 +3,16 @@
 // missing or unreadable file (exit 66), size limit, text that is not UTF-8,
 // YAML syntax errors at FILE:LINE:COL, nesting too deep, more than one
 // document, and empty or comment-only files.
+//
+// A loader on top of it (see path_loader.cpp for a complete one):
+//   const YamlDocument doc = YamlDocument::load_file(file);
+//   const YamlMap top(doc.root_map("a scene (a YAML map starting with 'scene: 1')"),
+//                     {"scene", "sky", "sun", "render", "objects"});
+//   const int spp = top.get("render") ... ;                 // required key
+//   if (auto sun = top.find("sun")) { const YamlMap s(*sun, {"direction", "color", "intensity"}); ... }
+//   const auto dir = s.get("direction").numbers<3>();       // "sun.direction: expected a list of 3 numbers, …"
+//   const double k = s.get("intensity").number([](double v) { return v >= 0; }, "a number >= 0");
+//   node.warn(diagnostics, "…");                            // FILE:LINE:COL: warning: FIELD: …
 #pragma once
 
 #include <yaml-cpp/yaml.h>
