@@ -1,0 +1,39 @@
+// Quaternion log/exp/slerp in double precision (SPEC §4 "Quaternion basics").
+// GLM stores the quaternions and multiplies them; everything else is ours:
+// glm::exp/log/slerp/squad are wrong for held keys (exp of a tiny vector
+// returns a zero quaternion) and flip hemispheres behind the caller's back.
+#pragma once
+
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+namespace pathcast::path {
+
+// log(q) = θ·n for a unit q = (cos θ, sin θ·n), θ = atan2(|v|, w) ∈ [0, π].
+// log(-1) has no unique axis; the x axis is chosen.
+glm::dvec3 quat_log(const glm::dquat& q);
+
+// exp(v) = (cos|v|, sin|v|·v/|v|); below |v| = 1e-8 the series
+// (1 − |v|²/2, v·(1 − |v|²/6)), so exp(0) is exactly the identity.
+glm::dquat quat_exp(const glm::dvec3& v);
+
+// slerp(a, b, h) = a·exp(h·log(a⁻¹b)). Never flips a sign: with dot(a, b) < 0
+// it takes the long way round, as the formula says.
+glm::dquat quat_slerp(const glm::dquat& a, const glm::dquat& b, double h);
+
+// For i ≥ 1: if dot(q_i, q_{i−1}) < 0 then q_i ← −q_i (SPEC §4, once, on load).
+void canonicalise(std::vector<glm::dquat>& keys);
+
+// q with its sign chosen so that dot(q, reference) ≥ 0.
+glm::dquat in_hemisphere_of(const glm::dquat& q, const glm::dquat& reference);
+
+// The same rotation: q == r or q == −r (exact, component by component).
+bool same_rotation_exactly(const glm::dquat& q, const glm::dquat& r);
+
+// Rotation angle between two unit quaternions as rotations, in [0, π]
+// (sign-blind: q and −q are the same rotation).
+double rotation_angle_between(const glm::dquat& q, const glm::dquat& r);
+
+}  // namespace pathcast::path
