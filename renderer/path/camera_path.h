@@ -43,6 +43,9 @@ class CameraPath {
   // Derivatives at t. Inside a segment both sides agree; at a key `side`
   // picks the one-sided limit. Clamped like pose_at (at the ends the outer
   // side is the inner one: the path does not move outside its range).
+  // On a loop key 0 is interior (SPEC §5): at exactly start_time() or
+  // end_time(), Side::Left is the closing segment's end and Side::Right the
+  // first segment's start. Exact derivatives of the segment's own formula.
   Motion motion_at(double t, Side side = Side::Right) const;
 
   double start_time() const;     // t_0

@@ -135,6 +135,23 @@ TEST_P(EveryMethod, TimeReversalTracesTheSameCurveBackwards) {
   }
 }
 
+TEST_P(EveryMethod, VelocityIsContinuousAtKeysExceptForLinear) {
+  for (const PathSpec& s : paths(108)) {
+    const CameraPath path(s);
+    const int n = static_cast<int>(s.keys.size());
+    for (int i = s.loop ? 0 : 1; i < (s.loop ? n : n - 1); ++i) {  // interior keys
+      const double t = s.keys[i].t;
+      const Motion l = path.motion_at(t, Side::Left), r = path.motion_at(t, Side::Right);
+      const double jump = glm::length(l.velocity - r.velocity), scale = 1.0 + glm::length(r.velocity);
+      if (pm() == PositionMethod::Linear)
+        EXPECT_GT(jump, 1e-3 * scale) << i;  // random keys: never collinear at equal speed
+      else
+        EXPECT_LT(jump, 1e-12 * scale) << i;
+      EXPECT_LT(std::abs(l.fov_rate - r.fov_rate), pm() == PositionMethod::Linear ? 1e300 : 1e-10);
+    }
+  }
+}
+
 TEST_P(EveryMethod, PoseIsClampedOutsideTheRange) {
   for (const PathSpec& s : paths(107, 6)) {
     const CameraPath path(s);
@@ -166,6 +183,25 @@ INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
                              if (c == '-') c = '_';
                            return name;
                          });
+
+TEST(CameraPath, LinearFovStaysWithinItsKeys) {
+  std::mt19937_64 rng(109);
+  for (int trial = 0; trial < 12; ++trial) {
+    RandomPathOptions o;
+    o.loop = trial % 3 == 0;
+    const PathSpec s = random_path(rng, OrientationMethod::Squad, PositionMethod::Linear, o);
+    const CameraPath path(s);
+    for (int seg = 0; seg < path.segment_count(); ++seg) {
+      const double a = s.keys[seg].fov_deg, b = s.keys[(seg + 1) % s.keys.size()].fov_deg;
+      const double t0 = path.key_time(seg), dt = path.key_time(seg + 1) - t0;
+      for (int i = 0; i <= 20; ++i) {
+        const double f = path.pose_at(t0 + dt * i / 20.0).fov_deg;
+        EXPECT_GE(f, std::min(a, b));
+        EXPECT_LE(f, std::max(a, b));
+      }
+    }
+  }
+}
 
 TEST(CameraPath, FrameCountFollowsSpecSection2) {
   PathSpec s;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <ostream>
 #include <random>
 #include <vector>
 
@@ -12,6 +13,12 @@
 #include "path/camera_path.h"
 #include "path/keyframes.h"
 #include "path/quaternion.h"
+
+namespace pathcast::path {
+// Readable parameter names in GoogleTest output.
+inline void PrintTo(OrientationMethod m, std::ostream* os) { *os << to_string(m); }
+inline void PrintTo(PositionMethod m, std::ostream* os) { *os << to_string(m); }
+}  // namespace pathcast::path
 
 namespace pathcast::path::testing {
 
