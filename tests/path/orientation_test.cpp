@@ -289,3 +289,23 @@ TEST(Loops, ClosingSegmentTakesTheShortWayWhenKey0IsInTheOtherHemisphere) {
   EXPECT_NEAR(mid, 0.3, 0.1);
   EXPECT_LT(rotation_distance(p.segment_pose(2, 3.0).orientation, q0), 1e-14);
 }
+
+TEST(Loops, AHeldClosingSegmentIsConstantAndTheSeamIsAtRest) {
+  const glm::dquat q0 = axis_angle({0, 1, 0}, 0.4);
+  PathSpec s = keyed({0.0, 1.0, 2.5}, {q0, axis_angle({1, 0, 0}, 0.7), -q0}, OrientationMethod::Squad);
+  s.keys[2].position = s.keys[0].position;
+  s.loop = true;
+  s.duration = 3.5;
+  const CameraPath p(s);
+  for (double t : {2.5, 2.8, 3.2, 3.4999}) {
+    EXPECT_TRUE(same_rotation_exactly(p.pose_at(t).orientation, q0)) << t;
+    EXPECT_EQ(p.pose_at(t).position, s.keys[0].position) << t;
+  }
+  for (double t : {0.0, 2.5, 3.5})
+    for (Side side : {Side::Left, Side::Right}) {
+      const Motion m = p.motion_at(t, side);
+      EXPECT_LT(glm::length(m.omega), 1e-15) << t;
+      EXPECT_EQ(m.velocity, glm::dvec3(0.0)) << t;
+    }
+  EXPECT_GT(glm::length(p.motion_at(0.5).omega), 0.1);
+}

@@ -187,6 +187,14 @@ TEST(Bezier, LoopWrapsTangentsAcrossTheSeam) {
   const glm::dvec3 v0 = (1.0 * s_close + 2.0 * s0) / 3.0;
   EXPECT_LT(dist(c.derivatives(3, 1.0, 0.0).d1, v0), 1e-14);
   EXPECT_LT(dist(c.derivatives(0, 0.0, 0.0).d1, v0), 1e-14);
+  // On a loop `in` of key 0 and `out` of the last key shape the closing segment.
+  std::vector<std::optional<glm::dvec3>> in(4), out(4);
+  in[0] = glm::dvec3(-1, 1, 0);
+  out[3] = glm::dvec3(-1, 3, 0);
+  const KeyCurve<glm::dvec3> h(PositionMethod::Bezier, p, t, true, in, out);
+  EXPECT_EQ(h.control_points(3)[1], *out[3]);
+  EXPECT_EQ(h.control_points(3)[2], *in[0]);
+  EXPECT_EQ(h.control_points(0)[1], c.control_points(0)[1]);
 }
 
 TEST(Linear, LerpsAndJumpsAtKeysAndStaysWithinFovBounds) {
