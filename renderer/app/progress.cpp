@@ -1,0 +1,94 @@
+#include "app/progress.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace pathcast::app {
+
+std::string progress_line(int done, int total, double render_seconds, double write_seconds) {
+  return fmt::format("frame {}/{} render {:.4f}s write {:.4f}s", done, total, render_seconds, write_seconds);
+}
+
+std::string format_duration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0.0) return "?";
+  const long long s = std::llround(seconds);
+  if (s < 60) return fmt::format("{}s", s);
+  if (s < 3600) return fmt::format("{}m{:02}s", s / 60, s % 60);
+  return fmt::format("{}h{:02}m", s / 3600, (s % 3600) / 60);
+}
+
+std::string progress_status(int done, int total, double elapsed_seconds) {
+  std::string line = fmt::format("frames {}/{}", done, total);
+  if (done > 0 && elapsed_seconds > 0.0) {
+    const double rate = done / elapsed_seconds;
+    line += fmt::format("  {:.2f} frames/s", rate);
+    if (done < total) line += "  ETA " + format_duration((total - done) / rate);
+  }
+  if (done >= total) line += fmt::format("  done in {}", format_duration(elapsed_seconds));
+  return line;
+}
+
+namespace {
+double steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+Progress::Progress(int total, ProgressMode mode, std::FILE* out, Clock clock)
+    : total_(total), mode_(mode), out_(out), clock_(clock ? std::move(clock) : Clock(steady_seconds)) {
+  if (mode_ == ProgressMode::Auto) {
+    mode_ = out_ && ::isatty(::fileno(out_)) ? ProgressMode::Terminal : ProgressMode::Lines;
+  }
+  if (!out_) mode_ = ProgressMode::Quiet;
+  start_ = clock_();
+}
+
+Progress::~Progress() { finish(); }
+
+int Progress::done() const {
+  std::lock_guard lock(mutex_);
+  return done_;
+}
+
+void Progress::draw_status(double now) {
+  // "\r" + clear-to-end-of-line: the line shrinks cleanly when the ETA does.
+  std::fprintf(out_, "\r%s\x1b[K", progress_status(done_, total_, now - start_).c_str());
+  std::fflush(out_);
+  last_draw_ = now;
+}
+
+void Progress::frame_done(double render_seconds, double write_seconds) {
+  std::lock_guard lock(mutex_);
+  ++done_;
+  switch (mode_) {
+    case ProgressMode::Lines:
+      std::fprintf(out_, "%s\n", progress_line(done_, total_, render_seconds, write_seconds).c_str());
+      std::fflush(out_);
+      break;
+    case ProgressMode::Terminal: {
+      // At most ~10 redraws a second, and always the last frame.
+      const double now = clock_();
+      if (done_ >= total_ || last_draw_ < 0.0 || now - last_draw_ >= 0.1) draw_status(now);
+      break;
+    }
+    default:
+      break;
+  }
+}
+
+void Progress::finish() {
+  std::lock_guard lock(mutex_);
+  if (finished_) return;
+  finished_ = true;
+  if (mode_ == ProgressMode::Terminal && done_ > 0) {
+    draw_status(clock_());  // the final count, even if a redraw was throttled
+    std::fputc('\n', out_);
+    std::fflush(out_);
+  }
+}
+
+}  // namespace pathcast::app
