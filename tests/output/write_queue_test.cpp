@@ -1,0 +1,98 @@
+// WriteQueue: overlapped writing gives the same files as writing in line,
+// and a writer's error reaches the producer.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <mutex>
+#include <set>
+
+#include "base/error.h"
+#include "io/output_pattern.h"
+#include "io/write_queue.h"
+#include "output_test_util.h"
+
+namespace pathcast {
+namespace {
+
+using testing::TempDir;
+
+io::FrameJob job_for(int k, const io::OutputPattern& pattern) {
+  io::FrameJob job;
+  job.film = testing::make_film(24, 16, 0.01f * k);
+  job.metadata = testing::test_metadata(k);
+  job.targets = pattern.targets(k);
+  job.render_seconds = 0.5 + k;
+  return job;
+}
+
+TEST(WriteQueue, SameBytesAsDirectWritesForAnyWriterCount) {
+  TempDir dir;
+  const io::OutputPattern direct((dir / "direct/f_####.exr").string(), /*also_png=*/true);
+  for (int k = 0; k < 6; ++k) {
+    io::FrameJob job = job_for(k, direct);
+    io::write_frame(job.film, job.metadata, job.targets);
+  }
+  for (int writers : {1, 2, 3}) {
+    const io::OutputPattern queued((dir / ("q" + std::to_string(writers)) / "f_####.exr").string(), true);
+    std::mutex m;
+    std::set<int> seen;
+    std::vector<double> render_times;
+    {
+      io::WriteQueue queue(/*capacity=*/2, writers, [&](const io::FrameWritten& w) {
+        std::lock_guard lock(m);
+        seen.insert(w.frame);
+        render_times.push_back(w.render_seconds);
+        EXPECT_GE(w.write_seconds, 0.0);
+      });
+      for (int k = 0; k < 6; ++k) queue.push(job_for(k, queued));
+      queue.finish();
+      EXPECT_EQ(queue.written(), 6u);
+    }
+    EXPECT_EQ(seen, (std::set<int>{0, 1, 2, 3, 4, 5}));
+    std::sort(render_times.begin(), render_times.end());
+    EXPECT_EQ(render_times, (std::vector<double>{0.5, 1.5, 2.5, 3.5, 4.5, 5.5}));
+    for (int k = 0; k < 6; ++k) {
+      for (io::ImageFormat f : {io::ImageFormat::Exr, io::ImageFormat::Png}) {
+        const auto want = testing::read_bytes(direct.path(k, f));
+        ASSERT_FALSE(want.empty());
+        EXPECT_EQ(testing::read_bytes(queued.path(k, f)), want) << "writers " << writers << " frame " << k;
+      }
+    }
+  }
+}
+
+TEST(WriteQueue, WriterErrorReachesTheProducer) {
+  TempDir dir;
+  std::ofstream(dir / "blocker") << "a file where a directory should be";
+  const io::OutputPattern bad((dir / "blocker/sub/f_####.exr").string());
+  io::WriteQueue queue(2, 1);
+  bool thrown = false;
+  try {
+    // The first frame fails in the writer; a later push (or finish) rethrows.
+    for (int k = 0; k < 50; ++k) queue.push(job_for(k, bad));
+    queue.finish();
+  } catch (const Error& e) {
+    thrown = true;
+    EXPECT_EQ(e.code(), ExitCode::CantCreate);
+    EXPECT_NE(std::string(e.what()).find("blocker"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(thrown);
+  EXPECT_EQ(queue.written(), 0u);
+  // Once failed, it stays failed.
+  EXPECT_THROW(queue.push(job_for(0, bad)), Error);
+  EXPECT_THROW(queue.finish(), Error);
+}
+
+TEST(WriteQueue, EmptyTargetsWriteNothingButReport) {
+  int reports = 0;
+  io::WriteQueue queue(3, 1, [&](const io::FrameWritten&) { ++reports; });
+  io::FrameJob job;
+  job.film = testing::make_film(4, 4);
+  queue.push(std::move(job));
+  queue.finish();
+  EXPECT_EQ(reports, 1);
+  EXPECT_EQ(queue.written(), 1u);
+}
+
+}  // namespace
+}  // namespace pathcast
