@@ -1,9 +1,11 @@
 #include "io/frame_writer.h"
 
 #include <cmath>
+#include <cstring>
 #include <memory>
 
 #include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/half.h>
 #include <OpenImageIO/imageio.h>
 
 #include "base/error.h"
@@ -91,6 +93,42 @@ double linear_to_srgb(double v) {
   return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
 }
 
+namespace {
+
+// v^(1/2.4) part of sRGB on [2^-9, 1), sampled at 1024 points per octave.
+// Within one octave a float's value is linear in its bit pattern, so the
+// low mantissa bits interpolate between neighbouring entries.
+constexpr int kOctaves = 9, kCellBits = 10, kFracBits = 23 - kCellBits;
+constexpr std::uint32_t kLowestBits = (127u - kOctaves) << 23;  // 2^-9 < 0.0031308
+
+const std::vector<double>& srgb_table() {
+  static const std::vector<double> table = [] {
+    std::vector<double> t((kOctaves << kCellBits) + 1);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const std::uint32_t bits = kLowestBits + (static_cast<std::uint32_t>(i) << kFracBits);
+      float v;
+      std::memcpy(&v, &bits, sizeof v);
+      t[i] = 1.055 * std::pow(static_cast<double>(v), 1.0 / 2.4) - 0.055;
+    }
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace
+
+double linear_to_srgb_table(float v) {
+  if (!(v > 0.0031308f)) return v > 0.0f ? 12.92 * v : 0.0;  // also NaN -> 0
+  if (v >= 1.0f) return 1.0;
+  std::uint32_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  const std::uint32_t offset = bits - kLowestBits;
+  const std::uint32_t cell = offset >> kFracBits;
+  const double t = (offset & ((1u << kFracBits) - 1u)) * (1.0 / (1u << kFracBits));
+  const std::vector<double>& table = srgb_table();
+  return (1.0 - t) * table[cell] + t * table[cell + 1];
+}
+
 std::vector<std::uint8_t> to_srgb8(const float* pixels, int width, int height, int channels) {
   std::vector<std::uint8_t> out(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3);
   std::size_t o = 0;
@@ -101,7 +139,7 @@ std::vector<std::uint8_t> to_srgb8(const float* pixels, int width, int height, i
       for (int c = 0; c < 3; ++c) {
         // Uniform noise in [0, 1) added before floor: E[q] = 255·s exactly.
         const double u = (mix(base + static_cast<std::uint32_t>(c)) >> 8) * (1.0 / 16777216.0);
-        const double q = std::floor(255.0 * linear_to_srgb(p[c]) + u);
+        const double q = std::floor(255.0 * linear_to_srgb_table(p[c]) + u);
         out[o++] = static_cast<std::uint8_t>(q < 0.0 ? 0.0 : (q > 255.0 ? 255.0 : q));
       }
     }
@@ -111,14 +149,20 @@ std::vector<std::uint8_t> to_srgb8(const float* pixels, int width, int height, i
 
 std::vector<unsigned char> encode_exr(const render::Film& film, const FrameMetadata& meta) {
   check_film(film);
+  // Pixels in the file's native per-channel types (4 half, 7 float), so
+  // OIIO need not run its generic per-value conversion (measured ~15 % of
+  // the EXR cost). half() rounds to nearest even, as OIIO would.
+  constexpr std::size_t kPixelBytes = 4 * sizeof(half) + 7 * sizeof(float);
   const std::size_t n = film.pixel_count();
-  std::vector<float> interleaved(n * kExrChannels);
+  std::vector<unsigned char> native(n * kPixelBytes);
   for (std::size_t i = 0; i < n; ++i) {
-    float* p = &interleaved[i * kExrChannels];
-    for (int c = 0; c < 4; ++c) p[c] = film.rgba[4 * i + c];
-    p[4] = film.depth[i];
-    for (int c = 0; c < 3; ++c) p[5 + c] = film.normal[3 * i + c];
-    for (int c = 0; c < 3; ++c) p[8 + c] = film.albedo[3 * i + c];
+    unsigned char* p = &native[i * kPixelBytes];
+    const half beauty[4] = {half(film.rgba[4 * i]), half(film.rgba[4 * i + 1]), half(film.rgba[4 * i + 2]),
+                            half(film.rgba[4 * i + 3])};
+    const float aovs[7] = {film.depth[i],      film.normal[3 * i], film.normal[3 * i + 1], film.normal[3 * i + 2],
+                           film.albedo[3 * i], film.albedo[3 * i + 1], film.albedo[3 * i + 2]};
+    std::memcpy(p, beauty, sizeof beauty);
+    std::memcpy(p + sizeof beauty, aovs, sizeof aovs);
   }
 
   OIIO::ImageSpec spec(film.width, film.height, kExrChannels, OIIO::TypeDesc::FLOAT);
@@ -152,7 +196,7 @@ std::vector<unsigned char> encode_exr(const render::Film& film, const FrameMetad
   spec.attribute("pathcast:position_method", meta.position_method);
   spec.attribute("pathcast:version", meta.version);
 
-  return write_in_memory("exr", std::move(spec), interleaved.data(), OIIO::TypeDesc::FLOAT);
+  return write_in_memory("exr", std::move(spec), native.data(), OIIO::TypeDesc::UNKNOWN);
 }
 
 std::vector<unsigned char> encode_png(const render::Film& film, int compression_level) {

@@ -39,6 +39,9 @@ glm::dmat4 world_to_camera(const glm::dvec3& position, const glm::dquat& orienta
 
 // The sRGB transfer function (IEC 61966-2-1) on [0, 1]; clamps outside.
 double linear_to_srgb(double linear);
+// The same from a table (pow costs most of a 720p PNG otherwise); agrees
+// with linear_to_srgb to ~1e-7, far below the 1/255 quantisation step.
+double linear_to_srgb_table(float linear);
 
 // 8-bit sRGB RGB of the first three channels of each pixel of a linear
 // image with `channels` floats per pixel: transfer function, then dithered

@@ -3,6 +3,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "io/frame_writer.h"
@@ -35,6 +36,20 @@ TEST(Srgb, TransferFunctionClosedForm) {
   EXPECT_EQ(io::linear_to_srgb(-1.0), 0.0);
   EXPECT_EQ(io::linear_to_srgb(5.0), 1.0);
   EXPECT_EQ(io::linear_to_srgb(std::nan("")), 0.0);
+}
+
+TEST(Srgb, TableAgreesWithTheFormula) {
+  double worst = 0.0;
+  for (int i = 0; i <= 200000; ++i) {
+    const float v = static_cast<float>(i) / 200000.0f;
+    worst = std::max(worst, std::abs(io::linear_to_srgb_table(v) - io::linear_to_srgb(v)));
+  }
+  // Also right at the cell edges and the ends of the table's octaves.
+  for (float v : {0.0031308f, 0.0031309f, 0.001953125f, 0.00390625f, 0.5f, 0.99999994f, 1.0f, 2.0f})
+    worst = std::max(worst, std::abs(io::linear_to_srgb_table(v) - io::linear_to_srgb(v)));
+  EXPECT_LT(worst, 1e-7);
+  EXPECT_EQ(io::linear_to_srgb_table(std::nanf("")), 0.0);
+  EXPECT_EQ(io::linear_to_srgb_table(-0.5f), 0.0);
 }
 
 TEST(Png, EightBitRgbWithoutAlphaAndSrgbValues) {
