@@ -82,6 +82,33 @@ TEST(Png, EightBitRgbWithoutAlphaAndSrgbValues) {
   EXPECT_NEAR(sum / (48 * 32), 255.0 * io::linear_to_srgb(0.5), 0.06);
 }
 
+// PNG chunk types in file order.
+std::vector<std::string> png_chunks(const std::vector<unsigned char>& b, int* bit_depth, int* colour_type) {
+  std::vector<std::string> chunks;
+  for (std::size_t i = 8; i + 8 <= b.size();) {
+    const std::size_t n = (std::size_t(b[i]) << 24) | (std::size_t(b[i + 1]) << 16) | (std::size_t(b[i + 2]) << 8) | b[i + 3];
+    const std::string type(b.begin() + i + 4, b.begin() + i + 8);
+    if (type == "IHDR") {
+      *bit_depth = b[i + 16];
+      *colour_type = b[i + 17];
+    }
+    chunks.push_back(type);
+    i += 12 + n;
+  }
+  return chunks;
+}
+
+TEST(Png, FileIsEightBitRgbTaggedSrgbWithoutTimeStamp) {
+  const std::vector<unsigned char> bytes = io::encode_png(testing::make_film(20, 10));
+  int depth = 0, colour = -1;
+  const std::vector<std::string> chunks = png_chunks(bytes, &depth, &colour);
+  EXPECT_EQ(depth, 8);
+  EXPECT_EQ(colour, 2);  // truecolour, no alpha
+  EXPECT_NE(std::find(chunks.begin(), chunks.end(), "sRGB"), chunks.end());
+  EXPECT_EQ(std::find(chunks.begin(), chunks.end(), "tIME"), chunks.end());
+  EXPECT_EQ(chunks.back(), "IEND");
+}
+
 TEST(Png, SkyPixelsStayOpaqueRgb) {
   // A = 0 (sky) must not make a PNG pixel transparent or black: the sky
   // colour is in RGB.
