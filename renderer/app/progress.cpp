@@ -5,30 +5,43 @@
 #include <chrono>
 #include <cmath>
 
-#include <fmt/format.h>
+#include <cstdarg>
 
 namespace pathcast::app {
 
+namespace {
+// printf into a std::string. (Not fmt: keeps this file free of the library
+// so the progress tests link without OpenImageIO; see tests/output.)
+std::string printf_string(const char* format, ...) {
+  char buf[256];
+  va_list args;
+  va_start(args, format);
+  const int n = std::vsnprintf(buf, sizeof buf, format, args);
+  va_end(args);
+  return n < 0 ? std::string() : std::string(buf, static_cast<std::size_t>(n) < sizeof buf ? n : sizeof buf - 1);
+}
+}  // namespace
+
 std::string progress_line(int done, int total, double render_seconds, double write_seconds) {
-  return fmt::format("frame {}/{} render {:.4f}s write {:.4f}s", done, total, render_seconds, write_seconds);
+  return printf_string("frame %d/%d render %.4fs write %.4fs", done, total, render_seconds, write_seconds);
 }
 
 std::string format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0.0) return "?";
   const long long s = std::llround(seconds);
-  if (s < 60) return fmt::format("{}s", s);
-  if (s < 3600) return fmt::format("{}m{:02}s", s / 60, s % 60);
-  return fmt::format("{}h{:02}m", s / 3600, (s % 3600) / 60);
+  if (s < 60) return printf_string("%llds", s);
+  if (s < 3600) return printf_string("%lldm%02llds", s / 60, s % 60);
+  return printf_string("%lldh%02lldm", s / 3600, (s % 3600) / 60);
 }
 
 std::string progress_status(int done, int total, double elapsed_seconds) {
-  std::string line = fmt::format("frames {}/{}", done, total);
+  std::string line = printf_string("frames %d/%d", done, total);
   if (done > 0 && elapsed_seconds > 0.0) {
     const double rate = done / elapsed_seconds;
-    line += fmt::format("  {:.2f} frames/s", rate);
+    line += printf_string("  %.2f frames/s", rate);
     if (done < total) line += "  ETA " + format_duration((total - done) / rate);
   }
-  if (done >= total) line += fmt::format("  done in {}", format_duration(elapsed_seconds));
+  if (done >= total) line += "  done in " + format_duration(elapsed_seconds);
   return line;
 }
 
