@@ -45,6 +45,10 @@ class WriteQueue {
   // Hands a frame over; blocks while the queue is full. Rethrows the first
   // error of a writer (then nothing more is written).
   void push(FrameJob job);
+  void push(render::Film&& film, FrameMetadata metadata, std::vector<OutputTarget> targets,
+            double render_seconds = 0.0) {
+    push(FrameJob{std::move(film), std::move(metadata), std::move(targets), render_seconds});
+  }
   // Waits for every frame pushed to be written, stops the writers and
   // rethrows the first writer error, if any. Idempotent.
   void finish();

@@ -157,6 +157,23 @@ TEST(Exr, MetadataReadsBack) {
   EXPECT_EQ(s.get_string_attribute("DateTime"), "");
 }
 
+TEST(Exr, MetadataFromAPose) {
+  path::Pose pose;
+  pose.t = 1.25;
+  pose.position = {1, 2, 3};
+  pose.orientation = glm::dquat(0.5, 0.5, 0.5, 0.5);
+  pose.fov_deg = 35;
+  const io::FrameMetadata m = io::make_frame_metadata(9, pose, "slerp", "linear", "9.9");
+  EXPECT_EQ(m.frame, 9);
+  EXPECT_EQ(m.time, 1.25);
+  EXPECT_EQ(m.position, pose.position);
+  EXPECT_EQ(m.orientation, pose.orientation);
+  EXPECT_EQ(m.fov_deg, 35);
+  EXPECT_EQ(m.orientation_method, "slerp");
+  EXPECT_EQ(m.position_method, "linear");
+  EXPECT_EQ(m.version, "9.9");
+}
+
 TEST(Exr, WorldToCameraInvertsThePose) {
   const glm::dvec3 p(0.3, -1.2, 4.0);
   const glm::dquat q = glm::normalize(glm::dquat(0.9, 0.1, -0.3, 0.2));

@@ -86,9 +86,7 @@ TEST(WriteQueue, WriterErrorReachesTheProducer) {
 TEST(WriteQueue, EmptyTargetsWriteNothingButReport) {
   int reports = 0;
   io::WriteQueue queue(3, 1, [&](const io::FrameWritten&) { ++reports; });
-  io::FrameJob job;
-  job.film = testing::make_film(4, 4);
-  queue.push(std::move(job));
+  queue.push(testing::make_film(4, 4), testing::test_metadata(), {}, 0.1);
   queue.finish();
   EXPECT_EQ(reports, 1);
   EXPECT_EQ(queue.written(), 1u);
