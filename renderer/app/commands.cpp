@@ -3,8 +3,7 @@
 namespace pathcast::app {
 
 void register_commands(CLI::App& cli, std::vector<Command>& out) {
-  (void)cli;
-  (void)out;
+  out.push_back(add_sample_command(cli));
 }
 
 }  // namespace pathcast::app
