@@ -1,0 +1,42 @@
+// render_frame: ray casts one frame into a Film (SPEC §6, §7).
+//
+// The image is cut into square tiles scheduled with tbb::parallel_for (so a
+// tbb::global_control set by the caller bounds the threads); each tile is
+// cast as 4×4-pixel packets of 16 rays (rtcIntersect16, coherent), with
+// shadow and sky-occlusion rays as rtcOccluded16 packets (incoherent).
+// Nothing is allocated per pixel or per ray.
+//
+// Determinism: every pixel is a pure function of (scene, pose, settings,
+// frame number, pixel): its sample positions and occlusion directions come
+// from hashes of (frame, x, y, sample, dimension), and no value depends on
+// which other pixels share its packet or tile. Output is bit-identical for
+// any thread count, tile size, tile order or subset of frames.
+#pragma once
+
+#include "path/camera_path.h"
+#include "render/embree_scene.h"
+#include "render/film.h"
+#include "scene/scene.h"
+
+namespace pathcast::render {
+
+struct FrameOptions {
+  int tile_size = 32;  // pixels per tile side; any value >= 1 gives the same image
+};
+
+// Renders `frame_number` seen from `pose` into `film` (resized to
+// settings.width × settings.height). Pixels:
+// - beauty RGB: the integrator's radiance, averaged over settings.spp
+//   samples (spp = 1: the pixel centre; spp > 1: a scrambled (0,2)-sequence,
+//   stratified over the pixel); misses show the sky.
+// - A: the fraction of beauty samples that hit geometry.
+// - Z, N, albedo: from the pixel-centre ray (cast in addition when spp > 1);
+//   Z = depth along the view axis (+inf on a miss), N = unit world normal
+//   facing the camera, albedo = linear RGB; N and albedo are 0 on a miss.
+// settings.shutter is not used here: the caller passes the pose of the instant.
+// Invalid settings (size < 1, spp < 1, ao_samples < 0) are Error(Internal):
+// the loaders must have rejected them.
+void render_frame(const EmbreeScene& scene, const path::Pose& pose, const scene::RenderSettings& settings,
+                  int frame_number, Film& film, const FrameOptions& options = {});
+
+}  // namespace pathcast::render

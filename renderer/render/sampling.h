@@ -1,0 +1,97 @@
+// Random numbers as pure functions (SPEC §6): every value is a hash of
+// (frame, pixel x, y, sample index, dimension), never state that depends on
+// thread or tile order, so a pixel is a function of its inputs alone.
+// Everything is integer or plain IEEE float arithmetic (no libm), so it is
+// the same on every lane, thread and machine.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+namespace pathcast::render {
+
+inline std::uint32_t rotl32(std::uint32_t x, int r) { return (x << r) | (x >> (32 - r)); }
+
+// MurmurHash3-style mixing of five words, then its 32-bit finaliser.
+inline std::uint32_t hash5(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d, std::uint32_t e) {
+  std::uint32_t h = 0x9747b28cu;
+  const std::uint32_t words[5] = {a, b, c, d, e};
+  for (std::uint32_t k : words) {
+    k *= 0xcc9e2d51u;
+    k = rotl32(k, 15);
+    k *= 0x1b873593u;
+    h ^= k;
+    h = rotl32(h, 13);
+    h = h * 5u + 0xe6546b64u;
+  }
+  h ^= 20u;
+  h ^= h >> 16;
+  h *= 0x85ebca6bu;
+  h ^= h >> 13;
+  h *= 0xc2b2ae35u;
+  h ^= h >> 16;
+  return h;
+}
+
+// The random bits of (frame, pixel, sample, dimension).
+inline std::uint32_t random_bits(int frame, int x, int y, int sample, int dimension) {
+  return hash5(static_cast<std::uint32_t>(frame), static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y),
+               static_cast<std::uint32_t>(sample), static_cast<std::uint32_t>(dimension));
+}
+
+// 32 random bits -> [0, 1): the top 24 bits, exactly representable in float.
+inline float unit_float(std::uint32_t bits) { return static_cast<float>(bits >> 8) * 0x1.0p-24f; }
+
+// The (0,2)-sequence in base 2 (Sobol's first two dimensions): any 2^m
+// consecutive points from 0 put one point in every elementary interval of
+// area 2^-m. A per-pixel XOR (digital shift) keeps that property.
+inline std::uint32_t van_der_corput(std::uint32_t i) {
+  i = (i << 16) | (i >> 16);
+  i = ((i & 0x00ff00ffu) << 8) | ((i & 0xff00ff00u) >> 8);
+  i = ((i & 0x0f0f0f0fu) << 4) | ((i & 0xf0f0f0f0u) >> 4);
+  i = ((i & 0x33333333u) << 2) | ((i & 0xccccccccu) >> 2);
+  i = ((i & 0x55555555u) << 1) | ((i & 0xaaaaaaaau) >> 1);
+  return i;
+}
+inline std::uint32_t sobol2(std::uint32_t i) {
+  std::uint32_t r = 0;
+  for (std::uint32_t v = 1u << 31; i; i >>= 1, v ^= v >> 1)
+    if (i & 1u) r ^= v;
+  return r;
+}
+
+// sin and cos of 2π·turns for turns in [0, 1): quadrant reduction and
+// Taylor polynomials on [−π/4, π/4] (error < 4e-7), plain arithmetic only.
+inline void sincos_turns(float turns, float& s, float& c) {
+  const float q = turns * 4.0f;                 // [0, 4)
+  const int quadrant = static_cast<int>(q + 0.5f);  // nearest quarter turn, 0..4
+  const float x = (q - static_cast<float>(quadrant)) * 1.57079632679f;  // [−π/4, π/4]
+  const float x2 = x * x;
+  const float sp = x * (1.0f + x2 * (-1.0f / 6 + x2 * (1.0f / 120 + x2 * (-1.0f / 5040))));
+  const float cp = 1.0f + x2 * (-0.5f + x2 * (1.0f / 24 + x2 * (-1.0f / 720 + x2 * (1.0f / 40320))));
+  switch (quadrant & 3) {
+    case 0: s = sp; c = cp; break;
+    case 1: s = cp; c = -sp; break;
+    case 2: s = -sp; c = -cp; break;
+    default: s = -cp; c = sp; break;
+  }
+}
+
+// A cosine-weighted direction about the unit normal n from (u, v) in [0,1)²
+// (pdf cos θ / π), in world space. The tangent frame is the branchless one of
+// Duff et al., "Building an Orthonormal Basis, Revisited" (JCGT 2017).
+inline void cosine_direction(const float n[3], float u, float v, float d[3]) {
+  const float r = std::sqrt(u);
+  float s, c;
+  sincos_turns(v, s, c);
+  const float lx = r * c, ly = r * s;
+  const float lz = std::sqrt(1.0f - u > 0.0f ? 1.0f - u : 0.0f);
+  const float sign = n[2] >= 0.0f ? 1.0f : -1.0f;
+  const float a = -1.0f / (sign + n[2]);
+  const float b = n[0] * n[1] * a;
+  const float t1[3] = {1.0f + sign * n[0] * n[0] * a, sign * b, -sign * n[0]};
+  const float t2[3] = {b, sign + n[1] * n[1] * a, -n[1]};
+  for (int k = 0; k < 3; ++k) d[k] = lx * t1[k] + ly * t2[k] + lz * n[k];
+}
+
+}  // namespace pathcast::render

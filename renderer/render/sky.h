@@ -1,0 +1,52 @@
+// Lighting in the renderer's float form: the sky gradient of SPEC §6 and the
+// sun, precomputed once per scene.
+#pragma once
+
+#include <algorithm>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+#include "scene/scene.h"
+
+namespace pathcast::render {
+
+struct Lighting {
+  glm::vec3 zenith{0.0f}, horizon{0.0f}, ground{0.0f};
+  glm::vec3 to_sun{0.0f, 1.0f, 0.0f};  // unit, towards the sun (= −direction of travel)
+  glm::vec3 sun_radiance{0.0f};        // colour × intensity
+
+  static Lighting from(const scene::Sky& sky, const scene::Sun& sun) {
+    Lighting l;
+    l.zenith = glm::vec3(sky.zenith);
+    l.horizon = glm::vec3(sky.horizon);
+    l.ground = glm::vec3(sky.ground);
+    const double length = glm::length(sun.direction);
+    l.to_sun = length > 0.0 ? glm::vec3(-sun.direction / length) : glm::vec3(0.0f, 1.0f, 0.0f);
+    l.sun_radiance = glm::vec3(sun.color * sun.intensity);
+    return l;
+  }
+};
+
+// Sky radiance seen along a unit direction with vertical component y: the
+// ground colour below the horizon and a horizon → zenith blend above,
+// w = 1 − (1 − y)³ (steep near the horizon, flat at the zenith). A thin band
+// of 0.02 below the horizon blends ground into horizon so the horizon line is
+// a smooth function of y, not a step.
+inline void sky_radiance(const Lighting& l, float y, float& r, float& g, float& b) {
+  if (y >= 0.0f) {
+    const float s = 1.0f - std::min(y, 1.0f);
+    const float w = 1.0f - s * s * s;
+    r = l.horizon.x + (l.zenith.x - l.horizon.x) * w;
+    g = l.horizon.y + (l.zenith.y - l.horizon.y) * w;
+    b = l.horizon.z + (l.zenith.z - l.horizon.z) * w;
+  } else {
+    const float t = std::min(-y * 50.0f, 1.0f);
+    const float w = t * t * (3.0f - 2.0f * t);  // smoothstep
+    r = l.horizon.x + (l.ground.x - l.horizon.x) * w;
+    g = l.horizon.y + (l.ground.y - l.horizon.y) * w;
+    b = l.horizon.z + (l.ground.z - l.horizon.z) * w;
+  }
+}
+
+}  // namespace pathcast::render

@@ -1,0 +1,141 @@
+#include "scene/mesh_import.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <tuple>
+
+#include <assimp/Importer.hpp>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <glm/mat4x4.hpp>
+
+namespace pathcast::scene {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& message) {
+  throw Error(ExitCode::DataError, SourceMark{path, 0, 0}, message);
+}
+
+glm::dmat4 to_glm(const aiMatrix4x4& m) {
+  // aiMatrix4x4 is row-major (a1..a4 is the first row); glm is column-major.
+  return glm::dmat4(m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3, m.a4, m.b4, m.c4, m.d4);
+}
+
+// The material's own colour, or nothing for assimp's stand-in material.
+std::optional<glm::dvec3> material_color(const aiScene& scene, unsigned index) {
+  if (index >= scene.mNumMaterials) return std::nullopt;
+  const aiMaterial& material = *scene.mMaterials[index];
+  aiString name;
+  if (material.Get(AI_MATKEY_NAME, name) == AI_SUCCESS && std::string(name.C_Str()) == AI_DEFAULT_MATERIAL_NAME)
+    return std::nullopt;
+  aiColor4D c;
+  // glTF keeps its colour as the PBR base colour; the other formats as diffuse.
+  if (material.Get(AI_MATKEY_BASE_COLOR, c) != AI_SUCCESS && material.Get(AI_MATKEY_COLOR_DIFFUSE, c) != AI_SUCCESS)
+    return std::nullopt;
+  const glm::dvec3 rgb(c.r, c.g, c.b);
+  if (!std::isfinite(rgb.x) || !std::isfinite(rgb.y) || !std::isfinite(rgb.z)) return std::nullopt;
+  return glm::max(rgb, glm::dvec3(0.0));
+}
+
+struct Collector {
+  const aiScene& scene;
+  const std::string& path;
+  std::map<std::tuple<double, double, double>, std::size_t> part_of_color;
+  ImportedMesh out;
+  std::size_t triangles_seen = 0;
+
+  TriangleMesh& part_for(const glm::dvec3& color) {
+    const auto key = std::make_tuple(color.x, color.y, color.z);
+    auto it = part_of_color.find(key);
+    if (it == part_of_color.end()) {
+      it = part_of_color.emplace(key, out.parts.size()).first;
+      out.parts.emplace_back();
+      out.parts.back().color = color;
+    }
+    return out.parts[it->second];
+  }
+
+  void add_mesh(const aiMesh& mesh, const glm::dmat4& to_world, unsigned mesh_index) {
+    const std::string what = "mesh " + std::to_string(mesh_index);
+    TriangleMesh& part = part_for(material_color(scene, mesh.mMaterialIndex).value_or(kDefaultColor));
+    const std::size_t base = part.vertex_count();
+    if (base + mesh.mNumVertices > std::numeric_limits<std::uint32_t>::max())
+      fail(path, "more vertices than 32-bit indices can address");
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D& p = mesh.mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        fail(path, what + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
+      const glm::dvec4 w = to_world * glm::dvec4(p.x, p.y, p.z, 1.0);
+      for (int k = 0; k < 3; ++k) {
+        const float f = static_cast<float>(w[k]);
+        if (!std::isfinite(f)) fail(path, what + ": vertex " + std::to_string(v) + " is not finite after the node transform");
+        part.positions.push_back(f);
+      }
+    }
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines: no surface to hit
+      ++triangles_seen;
+      std::uint32_t idx[3];
+      for (int k = 0; k < 3; ++k) {
+        if (face.mIndices[k] >= mesh.mNumVertices)
+          fail(path, what + ": face " + std::to_string(f) + " uses vertex " + std::to_string(face.mIndices[k]) +
+                         ", but there are only " + std::to_string(mesh.mNumVertices) + " vertices");
+        idx[k] = static_cast<std::uint32_t>(base + face.mIndices[k]);
+      }
+      if (is_degenerate(part.vertex(idx[0]), part.vertex(idx[1]), part.vertex(idx[2]))) {
+        ++out.degenerate_dropped;
+        continue;
+      }
+      part.indices.insert(part.indices.end(), {idx[0], idx[1], idx[2]});
+    }
+  }
+
+  void visit(const aiNode& node, const glm::dmat4& parent, int depth) {
+    if (depth > 1000) fail(path, "node hierarchy deeper than 1000 levels");
+    const glm::dmat4 to_world = parent * to_glm(node.mTransformation);
+    for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+      const unsigned m = node.mMeshes[i];
+      if (m >= scene.mNumMeshes) fail(path, "a node refers to mesh " + std::to_string(m) + " that does not exist");
+      add_mesh(*scene.mMeshes[m], to_world, m);
+    }
+    for (unsigned i = 0; i < node.mNumChildren; ++i) visit(*node.mChildren[i], to_world, depth + 1);
+  }
+};
+
+}  // namespace
+
+ImportedMesh import_mesh(const std::string& path) {
+  if (!std::ifstream(path, std::ios::binary))
+    throw Error(ExitCode::NoInput, SourceMark{path, 0, 0}, "cannot open mesh file");
+  Assimp::Importer importer;
+  // Drop point and line primitives: they have no surface.
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene = nullptr;
+  try {
+    scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType);
+  } catch (const std::exception& e) {
+    fail(path, std::string("cannot read mesh: ") + e.what());
+  }
+  if (scene == nullptr) fail(path, std::string("cannot read mesh: ") + importer.GetErrorString());
+  if (scene->mRootNode == nullptr || scene->mNumMeshes == 0) fail(path, "the file contains no mesh");
+
+  Collector collector{*scene, path, {}, {}};
+  collector.visit(*scene->mRootNode, glm::dmat4(1.0), 0);
+  ImportedMesh out = std::move(collector.out);
+  std::erase_if(out.parts, [](const TriangleMesh& m) { return m.triangle_count() == 0; });
+  if (out.parts.empty()) {
+    if (collector.triangles_seen == 0) fail(path, "the file contains no triangles");
+    fail(path, "all " + std::to_string(collector.triangles_seen) + " triangles have zero area");
+  }
+  for (std::size_t i = 0; i < out.parts.size(); ++i)
+    out.parts[i].name = out.parts.size() == 1 ? std::string() : "part " + std::to_string(i);
+  return out;
+}
+
+}  // namespace pathcast::scene
