@@ -45,23 +45,26 @@ struct alignas(64) Beauty {
 inline int lane_x(int bx, int j) { return bx + (j & 3); }
 inline int lane_y(int by, int j) { return by + (j >> 2); }
 
-// Direct sun light and sky light of the hit lanes, both as irradiance-like
-// factors that multiply the albedo (see the shaded integrator below).
-void shade_lighting(const FrameContext& c, const Surface& s, int bx, int by, int sample, float light_r[kLanes],
-                    float light_g[kLanes], float light_b[kLanes], float sky_visible[kLanes]) {
-  Mask hit;
-  for (int j = 0; j < kLanes; ++j) {
-    hit.lane[j] = s.hit[j];
-    light_r[j] = light_g[j] = light_b[j] = 0.0f;
-    sky_visible[j] = 0.0f;
-  }
-  if (c.integrator == scene::Integrator::Shaded) {
+bool casts_secondary_rays(scene::Integrator integrator) {
+  return integrator == scene::Integrator::Shaded || integrator == scene::Integrator::Ao;
+}
+
+// Sun and sky light at the hit lanes, as factors of the albedo:
+// light = sun·max(0, n·l)·V_sun + (1/N)·Σ V_k·L_sky(ω_k) (shaded only), and
+// sky_visible = the unoccluded fraction of the N cosine-weighted rays.
+// Cosine-weighted sampling makes the plain mean of the visible sky radiance
+// an estimate of (1/π)∫ L_sky·V·cos dω.
+void light_and_occlusion(const FrameContext& c, const Surface& s, int bx, int by, int sample, float lr[kLanes],
+                         float lg[kLanes], float lb[kLanes], float sky_visible[kLanes]) {
+  for (int j = 0; j < kLanes; ++j) lr[j] = lg[j] = lb[j] = sky_visible[j] = 0.0f;
+  const bool shaded = c.integrator == scene::Integrator::Shaded;
+  if (shaded) {
     Mask lit;
     Directions to_sun;
     alignas(64) float cosine[kLanes];
     for (int j = 0; j < kLanes; ++j) {
       cosine[j] = s.nx[j] * c.light.to_sun.x + s.ny[j] * c.light.to_sun.y + s.nz[j] * c.light.to_sun.z;
-      lit.lane[j] = s.hit[j] && cosine[j] > 0.0f ? -1 : 0;
+      lit.lane[j] = (s.hit.lane[j] != 0) & (cosine[j] > 0.0f) ? -1 : 0;
       to_sun.x[j] = c.light.to_sun.x, to_sun.y[j] = c.light.to_sun.y, to_sun.z[j] = c.light.to_sun.z;
     }
     if (lit.any()) {
@@ -69,19 +72,16 @@ void shade_lighting(const FrameContext& c, const Surface& s, int bx, int by, int
       packet::trace_occlusion(c.scene, lit, s, to_sun, visible);
       for (int j = 0; j < kLanes; ++j) {
         const float e = visible[j] * cosine[j];
-        light_r[j] = c.light.sun_radiance.x * e;
-        light_g[j] = c.light.sun_radiance.y * e;
-        light_b[j] = c.light.sun_radiance.z * e;
+        lr[j] = c.light.sun_radiance.x * e, lg[j] = c.light.sun_radiance.y * e, lb[j] = c.light.sun_radiance.z * e;
       }
     }
   }
-  if (c.ao_samples <= 0 || !hit.any()) return;
+  if (c.ao_samples <= 0 || !s.hit.any()) return;
   // Per-pixel digital shifts of the (0,2)-sequence over the occlusion rays.
   alignas(64) std::uint32_t shift_u[kLanes], shift_v[kLanes];
   for (int j = 0; j < kLanes; ++j) {
-    const int x = lane_x(bx, j), y = lane_y(by, j);
-    shift_u[j] = random_bits(c.frame, x, y, sample, kSkyU);
-    shift_v[j] = random_bits(c.frame, x, y, sample, kSkyV);
+    shift_u[j] = random_bits(c.frame, lane_x(bx, j), lane_y(by, j), sample, kSkyU);
+    shift_v[j] = random_bits(c.frame, lane_x(bx, j), lane_y(by, j), sample, kSkyV);
   }
   alignas(64) float sky_r[kLanes] = {}, sky_g[kLanes] = {}, sky_b[kLanes] = {};
   for (int k = 0; k < c.ao_samples; ++k) {
@@ -95,7 +95,7 @@ void shade_lighting(const FrameContext& c, const Surface& s, int bx, int by, int
       dir.x[j] = d[0], dir.y[j] = d[1], dir.z[j] = d[2];
     }
     alignas(64) float visible[kLanes];
-    packet::trace_occlusion(c.scene, hit, s, dir, visible);
+    packet::trace_occlusion(c.scene, s.hit, s, dir, visible);
     for (int j = 0; j < kLanes; ++j) {
       float r, g, b;
       sky_radiance(c.light, dir.y[j], r, g, b);
@@ -106,56 +106,66 @@ void shade_lighting(const FrameContext& c, const Surface& s, int bx, int by, int
   const float inv = 1.0f / static_cast<float>(c.ao_samples);
   for (int j = 0; j < kLanes; ++j) {
     sky_visible[j] *= inv;
-    if (c.integrator == scene::Integrator::Shaded) {
-      // Cosine-weighted sampling: the mean of visible sky radiance estimates
-      // (1/π)∫ L_sky V cos dω, the sky's share of the outgoing radiance / albedo.
-      light_r[j] += sky_r[j] * inv, light_g[j] += sky_g[j] * inv, light_b[j] += sky_b[j] * inv;
-    }
+    if (shaded) lr[j] += sky_r[j] * inv, lg[j] += sky_g[j] * inv, lb[j] += sky_b[j] * inv;
   }
 }
 
-// Adds one beauty sample of every lane to `beauty`.
+// Adds one beauty sample of every lane to `beauty`: the integrator's value
+// where the ray hit, the sky where it missed.
 void shade_sample(const FrameContext& c, const Surface& s, int bx, int by, int sample, Beauty& beauty) {
-  alignas(64) float lr[kLanes], lg[kLanes], lb[kLanes], sky_visible[kLanes];
-  const bool needs_rays = c.integrator == scene::Integrator::Shaded || c.integrator == scene::Integrator::Ao;
-  if (needs_rays) shade_lighting(c, s, bx, by, sample, lr, lg, lb, sky_visible);
-  for (int j = 0; j < kLanes; ++j) {
-    float r, g, b;
-    if (!s.hit[j]) {
-      sky_radiance(c.light, s.dir_y[j], r, g, b);
-    } else {
-      beauty.hits[j] += 1.0f;
-      switch (c.integrator) {
-        case scene::Integrator::Shaded:
-          r = s.ar[j] * lr[j], g = s.ag[j] * lg[j], b = s.ab[j] * lb[j];
-          break;
-        case scene::Integrator::Ao:
-          r = g = b = c.ao_samples > 0 ? sky_visible[j] : 1.0f;
-          break;
-        case scene::Integrator::Normals:
-          r = 0.5f * s.nx[j] + 0.5f, g = 0.5f * s.ny[j] + 0.5f, b = 0.5f * s.nz[j] + 0.5f;
-          break;
-        case scene::Integrator::Depth:
-          r = g = b = 1.0f / (1.0f + s.depth[j] * c.depth_scale);
-          break;
-        default:  // Albedo
-          r = s.ar[j], g = s.ag[j], b = s.ab[j];
-          break;
+  alignas(64) float r[kLanes], g[kLanes], b[kLanes];
+  switch (c.integrator) {
+    case scene::Integrator::Shaded:
+    case scene::Integrator::Ao: {
+      alignas(64) float lr[kLanes], lg[kLanes], lb[kLanes], sky_visible[kLanes];
+      light_and_occlusion(c, s, bx, by, sample, lr, lg, lb, sky_visible);
+      if (c.integrator == scene::Integrator::Shaded) {
+        for (int j = 0; j < kLanes; ++j) r[j] = s.ar[j] * lr[j], g[j] = s.ag[j] * lg[j], b[j] = s.ab[j] * lb[j];
+      } else {
+        const float open = c.ao_samples > 0 ? 0.0f : 1.0f;  // no rays: nothing is known to occlude
+        for (int j = 0; j < kLanes; ++j) r[j] = g[j] = b[j] = sky_visible[j] + open;
       }
+      break;
     }
-    beauty.r[j] += r, beauty.g[j] += g, beauty.b[j] += b;
+    case scene::Integrator::Normals:
+      for (int j = 0; j < kLanes; ++j)
+        r[j] = 0.5f * s.nx[j] + 0.5f, g[j] = 0.5f * s.ny[j] + 0.5f, b[j] = 0.5f * s.nz[j] + 0.5f;
+      break;
+    case scene::Integrator::Depth:
+      // A grey ramp: 1 at the camera, 1/2 at a tenth of the scene's size.
+      for (int j = 0; j < kLanes; ++j) r[j] = g[j] = b[j] = 1.0f / (1.0f + s.depth[j] * c.depth_scale);
+      break;
+    case scene::Integrator::Albedo:
+      for (int j = 0; j < kLanes; ++j) r[j] = s.ar[j], g[j] = s.ag[j], b[j] = s.ab[j];
+      break;
+  }
+  for (int j = 0; j < kLanes; ++j) {
+    float sr, sg, sb;
+    sky_radiance(c.light, s.dir_y[j], sr, sg, sb);
+    const bool hit = s.hit.lane[j] != 0;
+    beauty.r[j] += hit ? r[j] : sr;
+    beauty.g[j] += hit ? g[j] : sg;
+    beauty.b[j] += hit ? b[j] : sb;
+    beauty.hits[j] += hit ? 1.0f : 0.0f;
   }
 }
 
-void write_aovs(const FrameContext& c, const Mask& inside, const Surface& s, int bx, int by) {
+// Writes the lanes of a block that lie inside [.., x_end) × [.., y_end), row by row.
+template <typename F>
+void for_each_inside(int bx, int by, int x_end, int y_end, F&& f) {
+  const int columns = std::min(4, x_end - bx), rows = std::min(4, y_end - by);
+  for (int r = 0; r < rows; ++r)
+    for (int col = 0; col < columns; ++col) f(4 * r + col, bx + col, by + r);
+}
+
+void write_aovs(const FrameContext& c, const Surface& s, int bx, int by, int x_end, int y_end) {
   Film& film = *c.film;
-  for (int j = 0; j < kLanes; ++j) {
-    if (!inside.lane[j]) continue;
-    const std::size_t i = film.index(lane_x(bx, j), lane_y(by, j));
+  for_each_inside(bx, by, x_end, y_end, [&](int j, int x, int y) {
+    const std::size_t i = film.index(x, y);
     film.depth[i] = s.depth[j];
     film.normal[3 * i] = s.nx[j], film.normal[3 * i + 1] = s.ny[j], film.normal[3 * i + 2] = s.nz[j];
     film.albedo[3 * i] = s.ar[j], film.albedo[3 * i + 1] = s.ag[j], film.albedo[3 * i + 2] = s.ab[j];
-  }
+  });
 }
 
 // One 4×4 block whose top-left pixel is (bx, by); lanes outside [x_end, y_end) are inactive.
@@ -164,26 +174,27 @@ void render_block(const FrameContext& c, int bx, int by, int x_end, int y_end) {
   Points centre;
   for (int j = 0; j < kLanes; ++j) {
     const int x = lane_x(bx, j), y = lane_y(by, j);
-    inside.lane[j] = x < x_end && y < y_end ? -1 : 0;
+    inside.lane[j] = (x < x_end) & (y < y_end) ? -1 : 0;
     centre.sx[j] = static_cast<float>(x) + 0.5f;
     centre.sy[j] = static_cast<float>(y) + 0.5f;
   }
+  const bool origins = casts_secondary_rays(c.integrator);
   Surface surface;
   Beauty beauty;
+  // The pixel-centre ray gives Z, N and albedo (SPEC §7); with spp = 1 it is
+  // also the one beauty sample, otherwise it is cast in addition.
+  packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, centre, origins && c.spp == 1, surface);
+  write_aovs(c, surface, bx, by, x_end, y_end);
   if (c.spp == 1) {
-    packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, centre, surface);
-    write_aovs(c, inside, surface, bx, by);
     shade_sample(c, surface, bx, by, 0, beauty);
   } else {
-    // Z, N and albedo come from an extra ray through the pixel centre (SPEC §7).
-    packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, centre, surface);
-    write_aovs(c, inside, surface, bx, by);
     alignas(64) std::uint32_t shift_x[kLanes], shift_y[kLanes];
     for (int j = 0; j < kLanes; ++j) {
       shift_x[j] = random_bits(c.frame, lane_x(bx, j), lane_y(by, j), 0, kPixelX);
       shift_y[j] = random_bits(c.frame, lane_x(bx, j), lane_y(by, j), 0, kPixelY);
     }
     for (int sample = 0; sample < c.spp; ++sample) {
+      // Sample `sample` of the pixel's digitally shifted (0,2)-sequence.
       const std::uint32_t ux = van_der_corput(static_cast<std::uint32_t>(sample));
       const std::uint32_t uy = sobol2(static_cast<std::uint32_t>(sample));
       Points points;
@@ -191,20 +202,16 @@ void render_block(const FrameContext& c, int bx, int by, int x_end, int y_end) {
         points.sx[j] = static_cast<float>(lane_x(bx, j)) + unit_float(ux ^ shift_x[j]);
         points.sy[j] = static_cast<float>(lane_y(by, j)) + unit_float(uy ^ shift_y[j]);
       }
-      packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, points, surface);
+      packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, points, origins, surface);
       shade_sample(c, surface, bx, by, sample, beauty);
     }
   }
   Film& film = *c.film;
   const float inv = 1.0f / static_cast<float>(c.spp);
-  for (int j = 0; j < kLanes; ++j) {
-    if (!inside.lane[j]) continue;
-    const std::size_t i = film.index(lane_x(bx, j), lane_y(by, j));
-    film.rgba[4 * i] = beauty.r[j] * inv;
-    film.rgba[4 * i + 1] = beauty.g[j] * inv;
-    film.rgba[4 * i + 2] = beauty.b[j] * inv;
-    film.rgba[4 * i + 3] = beauty.hits[j] * inv;
-  }
+  for_each_inside(bx, by, x_end, y_end, [&](int j, int x, int y) {
+    float* p = &film.rgba[4 * film.index(x, y)];
+    p[0] = beauty.r[j] * inv, p[1] = beauty.g[j] * inv, p[2] = beauty.b[j] * inv, p[3] = beauty.hits[j] * inv;
+  });
 }
 
 void check(bool ok, const std::string& message) {

@@ -61,20 +61,21 @@ inline std::uint32_t sobol2(std::uint32_t i) {
 }
 
 // sin and cos of 2π·turns for turns in [0, 1): quadrant reduction and
-// Taylor polynomials on [−π/4, π/4] (error < 4e-7), plain arithmetic only.
+// Taylor polynomials on [−π/4, π/4] (error < 4e-7), plain arithmetic and
+// selects only, so the compiler can vectorise it across lanes.
 inline void sincos_turns(float turns, float& s, float& c) {
-  const float q = turns * 4.0f;                 // [0, 4)
-  const int quadrant = static_cast<int>(q + 0.5f);  // nearest quarter turn, 0..4
+  const float q = turns * 4.0f;                              // [0, 4)
+  const int quadrant = static_cast<int>(q + 0.5f);           // nearest quarter turn, 0..4
   const float x = (q - static_cast<float>(quadrant)) * 1.57079632679f;  // [−π/4, π/4]
   const float x2 = x * x;
   const float sp = x * (1.0f + x2 * (-1.0f / 6 + x2 * (1.0f / 120 + x2 * (-1.0f / 5040))));
   const float cp = 1.0f + x2 * (-0.5f + x2 * (1.0f / 24 + x2 * (-1.0f / 720 + x2 * (1.0f / 40320))));
-  switch (quadrant & 3) {
-    case 0: s = sp; c = cp; break;
-    case 1: s = cp; c = -sp; break;
-    case 2: s = -sp; c = -cp; break;
-    default: s = -cp; c = sp; break;
-  }
+  // sin(k·π/2 + x), cos(k·π/2 + x) for k = quadrant mod 4.
+  const int k = quadrant & 3;
+  const float s0 = (k & 1) ? cp : sp;
+  const float c0 = (k & 1) ? sp : cp;
+  s = (k & 2) ? -s0 : s0;
+  c = (k == 1 || k == 2) ? -c0 : c0;
 }
 
 // A cosine-weighted direction about the unit normal n from (u, v) in [0,1)²

@@ -34,19 +34,14 @@ struct Lighting {
 // of 0.02 below the horizon blends ground into horizon so the horizon line is
 // a smooth function of y, not a step.
 inline void sky_radiance(const Lighting& l, float y, float& r, float& g, float& b) {
-  if (y >= 0.0f) {
-    const float s = 1.0f - std::min(y, 1.0f);
-    const float w = 1.0f - s * s * s;
-    r = l.horizon.x + (l.zenith.x - l.horizon.x) * w;
-    g = l.horizon.y + (l.zenith.y - l.horizon.y) * w;
-    b = l.horizon.z + (l.zenith.z - l.horizon.z) * w;
-  } else {
-    const float t = std::min(-y * 50.0f, 1.0f);
-    const float w = t * t * (3.0f - 2.0f * t);  // smoothstep
-    r = l.horizon.x + (l.ground.x - l.horizon.x) * w;
-    g = l.horizon.y + (l.ground.y - l.horizon.y) * w;
-    b = l.horizon.z + (l.ground.z - l.horizon.z) * w;
-  }
+  // Branch-free (vectorisable): above the horizon w_down is exactly 0, below it w_up is.
+  const float s = 1.0f - std::min(std::max(y, 0.0f), 1.0f);
+  const float w_up = 1.0f - s * s * s;
+  const float t = std::min(std::max(-y * 50.0f, 0.0f), 1.0f);
+  const float w_down = t * t * (3.0f - 2.0f * t);  // smoothstep
+  r = l.horizon.x + (l.zenith.x - l.horizon.x) * w_up + (l.ground.x - l.horizon.x) * w_down;
+  g = l.horizon.y + (l.zenith.y - l.horizon.y) * w_up + (l.ground.y - l.horizon.y) * w_down;
+  b = l.horizon.z + (l.zenith.z - l.horizon.z) * w_up + (l.ground.z - l.horizon.z) * w_down;
 }
 
 }  // namespace pathcast::render

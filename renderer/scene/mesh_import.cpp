@@ -4,10 +4,13 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <tuple>
 
+#include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
+#include <assimp/LogStream.hpp>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -41,6 +44,46 @@ std::optional<glm::dvec3> material_color(const aiScene& scene, unsigned index) {
   if (!std::isfinite(rgb.x) || !std::isfinite(rgb.y) || !std::isfinite(rgb.z)) return std::nullopt;
   return glm::max(rgb, glm::dvec3(0.0));
 }
+
+// Some importers report a broken file only in the log and carry on (the OFF
+// reader clamps an index out of range, for one): collect the error-level
+// messages and treat any as a failed import.
+class ErrorLog : public Assimp::LogStream {
+ public:
+  void write(const char* message) override {
+    std::string m(message ? message : "");
+    while (!m.empty() && (m.back() == '\n' || m.back() == '\r')) m.pop_back();
+    // Assimp prefixes "Error, T<thread>: ".
+    if (m.rfind("Error, T", 0) == 0 && m.find(": ") != std::string::npos) m.erase(0, m.find(": ") + 2);
+    if (!m.empty()) messages.push_back(std::move(m));
+  }
+  std::vector<std::string> messages;
+};
+
+// Assimp's logger is one process-wide object, so imports take turns.
+std::mutex& import_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+class LoggerScope {
+ public:
+  LoggerScope() : stream_(new ErrorLog) {
+    Assimp::DefaultLogger::create("", Assimp::Logger::NORMAL, 0);
+    Assimp::DefaultLogger::get()->attachStream(stream_, Assimp::Logger::Err);
+  }
+  ~LoggerScope() {
+    Assimp::DefaultLogger::get()->detachStream(stream_, Assimp::Logger::Err);
+    Assimp::DefaultLogger::kill();
+    delete stream_;
+  }
+  LoggerScope(const LoggerScope&) = delete;
+  LoggerScope& operator=(const LoggerScope&) = delete;
+  const std::vector<std::string>& errors() const { return stream_->messages; }
+
+ private:
+  ErrorLog* stream_;
+};
 
 struct Collector {
   const aiScene& scene;
@@ -113,6 +156,8 @@ struct Collector {
 ImportedMesh import_mesh(const std::string& path) {
   if (!std::ifstream(path, std::ios::binary))
     throw Error(ExitCode::NoInput, SourceMark{path, 0, 0}, "cannot open mesh file");
+  const std::lock_guard lock(import_mutex());
+  const LoggerScope log;
   Assimp::Importer importer;
   // Drop point and line primitives: they have no surface.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -123,6 +168,7 @@ ImportedMesh import_mesh(const std::string& path) {
     fail(path, std::string("cannot read mesh: ") + e.what());
   }
   if (scene == nullptr) fail(path, std::string("cannot read mesh: ") + importer.GetErrorString());
+  if (!log.errors().empty()) fail(path, "cannot read mesh: " + log.errors().front());
   if (scene->mRootNode == nullptr || scene->mNumMeshes == 0) fail(path, "the file contains no mesh");
 
   Collector collector{*scene, path, {}, {}};
@@ -131,7 +177,8 @@ ImportedMesh import_mesh(const std::string& path) {
   std::erase_if(out.parts, [](const TriangleMesh& m) { return m.triangle_count() == 0; });
   if (out.parts.empty()) {
     if (collector.triangles_seen == 0) fail(path, "the file contains no triangles");
-    fail(path, "all " + std::to_string(collector.triangles_seen) + " triangles have zero area");
+    fail(path, collector.triangles_seen == 1 ? "its only triangle has zero area"
+                                             : "all " + std::to_string(collector.triangles_seen) + " triangles have zero area");
   }
   for (std::size_t i = 0; i < out.parts.size(); ++i)
     out.parts[i].name = out.parts.size() == 1 ? std::string() : "part " + std::to_string(i);

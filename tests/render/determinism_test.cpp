@@ -1,0 +1,134 @@
+// Every pixel is a pure function of (scene, pose, frame, pixel, sample):
+// bit-identical for any thread count, tile size or frame order (SPEC §6).
+#include <cmath>
+#include <cstring>
+
+#include <oneapi/tbb/global_control.h>
+#include <gtest/gtest.h>
+
+#include "render_helpers.h"
+#include "scene/atrium.h"
+
+namespace pathcast::render {
+namespace {
+
+scene::SceneGeometry mixed_scene() {
+  scene::SceneGeometry g;
+  g.meshes = scene::generate_atrium(10'000, 3);
+  g.meshes.push_back(testing::colored(scene::make_plane({{0, -0.01, 0}, {0, 1, 0}, 60.0}), {0.4, 0.4, 0.4}));
+  g.spheres.push_back({"ball", {1.0, 1.2, 2.0}, 0.8, {0.9, 0.3, 0.2}});
+  return g;
+}
+
+path::Pose inside_pose() {
+  const glm::dvec3 eye(0.3, 1.6, 7.5);
+  return testing::pose_at(eye, testing::look_at(eye, {-1.0, 2.5, -6.0}), 60.0);
+}
+
+bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+void expect_identical(const Film& a, const Film& b) {
+  EXPECT_TRUE(same_bits(a.rgba, b.rgba));
+  EXPECT_TRUE(same_bits(a.depth, b.depth));
+  EXPECT_TRUE(same_bits(a.normal, b.normal));
+  EXPECT_TRUE(same_bits(a.albedo, b.albedo));
+}
+
+Film render_with(const EmbreeScene& scene, const scene::RenderSettings& s, int frame, int threads, int tile) {
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  Film film;
+  FrameOptions options;
+  options.tile_size = tile;
+  render_frame(scene, inside_pose(), s, frame, film, options);
+  return film;
+}
+
+class Determinism : public ::testing::TestWithParam<scene::Integrator> {};
+
+TEST_P(Determinism, SameBitsForAnyThreadCountAndTileSize) {
+  const EmbreeScene scene(mixed_scene(), {}, {});
+  // 66×50: neither dimension a multiple of 4, so border packets are partial;
+  // tile sizes 5 and 13 shift every packet against the 32-pixel tiling.
+  const scene::RenderSettings s = testing::settings(66, 50, GetParam(), 4, 2);
+  const Film reference = render_with(scene, s, 7, 1, 32);
+  expect_identical(reference, render_with(scene, s, 7, 2, 32));
+  expect_identical(reference, render_with(scene, s, 7, 2, 13));
+  expect_identical(reference, render_with(scene, s, 7, 1, 5));
+  expect_identical(reference, render_with(scene, s, 7, 2, 1));
+}
+
+INSTANTIATE_TEST_SUITE_P(Integrators, Determinism,
+                         ::testing::Values(scene::Integrator::Shaded, scene::Integrator::Ao,
+                                           scene::Integrator::Depth));
+
+TEST(Determinism, SceneBuiltUnderOtherThreadCountsRendersTheSame) {
+  Film a, b;
+  const scene::RenderSettings s = testing::settings(40, 30, scene::Integrator::Shaded, 2, 3);
+  {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    const EmbreeScene scene(mixed_scene(), {}, {});
+    render_frame(scene, inside_pose(), s, 2, a);
+  }
+  {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    const EmbreeScene scene(mixed_scene(), {}, {});
+    render_frame(scene, inside_pose(), s, 2, b);
+  }
+  expect_identical(a, b);
+}
+
+TEST(Determinism, AFrameDoesNotDependOnTheFramesRenderedBefore) {
+  const EmbreeScene scene(mixed_scene(), {}, {});
+  const scene::RenderSettings s = testing::settings(32, 24, scene::Integrator::Shaded, 4, 2);
+  Film alone, film;
+  render_frame(scene, inside_pose(), s, 5, alone);
+  for (int frame : {9, 3, 5}) render_frame(scene, inside_pose(), s, frame, film);  // reuse one Film
+  expect_identical(alone, film);
+  // ...but the noise does depend on the frame number (new random numbers).
+  Film other;
+  render_frame(scene, inside_pose(), s, 6, other);
+  EXPECT_FALSE(same_bits(alone.rgba, other.rgba));
+  EXPECT_TRUE(same_bits(alone.depth, other.depth));  // the centre rays are the same
+}
+
+TEST(Determinism, CentreRayAovsDoNotChangeWithSpp) {
+  const EmbreeScene scene(mixed_scene(), {}, {});
+  Film one, four;
+  render_frame(scene, inside_pose(), testing::settings(48, 36, scene::Integrator::Albedo, 1), 0, one);
+  render_frame(scene, inside_pose(), testing::settings(48, 36, scene::Integrator::Albedo, 4), 0, four);
+  EXPECT_TRUE(same_bits(one.depth, four.depth));
+  EXPECT_TRUE(same_bits(one.normal, four.normal));
+  EXPECT_TRUE(same_bits(one.albedo, four.albedo));
+  // Coverage is a fraction of 4 samples; beauty differs only where samples straddle an edge.
+  for (std::size_t i = 0; i < four.pixel_count(); ++i) {
+    const float a = four.rgba[4 * i + 3];
+    EXPECT_EQ(a * 4.0f, std::round(a * 4.0f));
+  }
+}
+
+TEST(FiniteOutput, NoNanOrInfinityInBeautyNormalOrAlbedo) {
+  const EmbreeScene scene(mixed_scene(), {}, {});
+  // From outside and above, with grazing views of the floor plane.
+  const glm::dvec3 eye(25, 2, 25);
+  const path::Pose outside = testing::pose_at(eye, testing::look_at(eye, {0, 1, 0}), 70.0);
+  for (const path::Pose& pose : {inside_pose(), outside})
+    for (auto integrator : {scene::Integrator::Shaded, scene::Integrator::Ao, scene::Integrator::Normals,
+                            scene::Integrator::Depth, scene::Integrator::Albedo}) {
+      Film film;
+      render_frame(scene, pose, testing::settings(40, 30, integrator, 2, 2), 1, film);
+      for (float v : film.rgba) ASSERT_TRUE(std::isfinite(v) && v >= 0.0f);
+      for (float v : film.normal) ASSERT_TRUE(std::isfinite(v));
+      for (float v : film.albedo) ASSERT_TRUE(std::isfinite(v));
+      for (float v : film.depth) ASSERT_TRUE(!std::isnan(v) && v > 0.0f);
+      for (std::size_t i = 0; i < film.pixel_count(); ++i)
+        if (std::isfinite(film.depth[i])) {
+          const float* n = &film.normal[3 * i];
+          EXPECT_NEAR(n[0] * n[0] + n[1] * n[1] + n[2] * n[2], 1.0f, 1e-5f);
+        }
+    }
+}
+
+}  // namespace
+}  // namespace pathcast::render

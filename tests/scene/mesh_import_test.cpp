@@ -1,0 +1,215 @@
+// Mesh import through assimp: every supported format from tiny files written
+// here, the Stanford bunny, node transforms, material colours and validation.
+#include "scene/mesh_import.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "scene/geometry.h"
+
+namespace pathcast::scene {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch_dir() {
+  const fs::path dir = fs::path(PATHCAST_BINARY_DIR) / "test-scratch" / "mesh_import";
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string write_file(const std::string& name, const std::string& content) {
+  const fs::path path = scratch_dir() / name;
+  std::ofstream(path, std::ios::binary) << content;
+  return path.string();
+}
+
+std::size_t triangles(const ImportedMesh& m) {
+  std::size_t n = 0;
+  for (const auto& p : m.parts) n += p.triangle_count();
+  return n;
+}
+
+double total_area(const ImportedMesh& m) {
+  double area = 0;
+  for (const auto& p : m.parts)
+    for (std::size_t t = 0; t < p.triangle_count(); ++t) {
+      const glm::dvec3 a = p.vertex(p.indices[3 * t]), b = p.vertex(p.indices[3 * t + 1]), c = p.vertex(p.indices[3 * t + 2]);
+      area += 0.5 * glm::length(glm::cross(b - a, c - a));
+    }
+  return area;
+}
+
+void expect_data_error(const std::string& path, const std::string& fragment, ExitCode code = ExitCode::DataError) {
+  try {
+    import_mesh(path);
+    ADD_FAILURE() << "expected an error for " << path;
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), code) << e.formatted();
+    EXPECT_NE(e.formatted().find(fs::path(path).filename().string()), std::string::npos) << e.formatted();
+    EXPECT_NE(e.formatted().find(fragment), std::string::npos) << e.formatted();
+  }
+}
+
+TEST(MeshImport, StanfordBunny) {
+  const std::string bunny = "/usr/share/glmark2/models/bunny.obj";
+  if (!fs::exists(bunny)) GTEST_SKIP() << "glmark2-data is not installed (scripts/setup.sh installs it)";
+  const ImportedMesh m = import_mesh(bunny);
+  ASSERT_EQ(m.parts.size(), 1u);
+  // The file has 69 666 faces; a few of them may be degenerate and dropped.
+  EXPECT_EQ(triangles(m) + m.degenerate_dropped, 69'666u);
+  EXPECT_GT(triangles(m), 60'000u);
+  EXPECT_EQ(m.parts[0].color, kDefaultColor);  // no material: the default grey
+  for (const auto& p : m.parts) EXPECT_NO_THROW(validate_mesh(p, "bunny"));
+}
+
+TEST(MeshImport, ObjWithMaterialAndAQuad) {
+  write_file("tiny.mtl", "newmtl red\nKd 0.9 0.1 0.1\n");
+  const std::string path = write_file("tiny.obj",
+                                      "mtllib tiny.mtl\nv 0 0 0\nv 2 0 0\nv 2 1 0\nv 0 1 0\nv 0 0 5\n"
+                                      "usemtl red\nf 1 2 3 4\nf 1 4 5\n");
+  const ImportedMesh m = import_mesh(path);
+  EXPECT_EQ(triangles(m), 3u);  // the quad is triangulated
+  ASSERT_EQ(m.parts.size(), 1u);
+  EXPECT_NEAR(m.parts[0].color.r, 0.9, 1e-6);
+  EXPECT_NEAR(m.parts[0].color.g, 0.1, 1e-6);
+  EXPECT_NEAR(total_area(m), 2.0 + 2.5, 1e-6);
+}
+
+TEST(MeshImport, AsciiPly) {
+  const std::string path = write_file("tiny.ply",
+                                      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                                      "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                      "end_header\n0 0 0\n3 0 0\n3 3 0\n0 3 0\n4 0 1 2 3\n");
+  const ImportedMesh m = import_mesh(path);
+  EXPECT_EQ(triangles(m), 2u);
+  EXPECT_NEAR(total_area(m), 9.0, 1e-6);
+}
+
+TEST(MeshImport, AsciiStl) {
+  const std::string path = write_file("tiny.stl",
+                                      "solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 4 0 0\n"
+                                      "  vertex 0 4 0\n endloop\nendfacet\nendsolid t\n");
+  const ImportedMesh m = import_mesh(path);
+  EXPECT_EQ(triangles(m), 1u);
+  EXPECT_NEAR(total_area(m), 8.0, 1e-6);
+}
+
+TEST(MeshImport, Off) {
+  const std::string path =
+      write_file("tiny.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 2 3\n");
+  const ImportedMesh m = import_mesh(path);
+  EXPECT_EQ(triangles(m), 2u);
+  EXPECT_NEAR(total_area(m), 1.0, 1e-6);
+}
+
+// A glTF 2.0 document with one triangle, a base colour and a node that
+// translates its child, which holds the mesh, by (5, 0, 0) and scales by 2.
+std::string gltf_json(const std::string& buffer_uri, std::size_t buffer_bytes) {
+  std::string uri = buffer_uri.empty() ? "" : "\"uri\": \"" + buffer_uri + "\", ";
+  return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+ "nodes": [{"translation": [5, 0, 0], "children": [1]}, {"scale": [2, 2, 2], "mesh": 0}],
+ "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
+ "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [0.1, 0.2, 0.3, 1.0]}}],
+ "buffers": [{)" + uri + "\"byteLength\": " + std::to_string(buffer_bytes) + R"(}],
+ "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 6}],
+ "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+               {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}]})";
+}
+
+std::string triangle_buffer() {
+  const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const std::uint16_t indices[4] = {0, 1, 2, 0};  // padded to 4-byte alignment
+  std::string bytes(reinterpret_cast<const char*>(positions), sizeof positions);
+  bytes.append(reinterpret_cast<const char*>(indices), sizeof indices);
+  return bytes;  // 44 bytes
+}
+
+std::string base64(const std::string& in) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  std::size_t i = 0;
+  for (; i + 2 < in.size(); i += 3) {
+    const unsigned v = (unsigned char)in[i] << 16 | (unsigned char)in[i + 1] << 8 | (unsigned char)in[i + 2];
+    out += {k[v >> 18], k[(v >> 12) & 63], k[(v >> 6) & 63], k[v & 63]};
+  }
+  if (i + 1 == in.size()) {
+    const unsigned v = (unsigned char)in[i] << 16;
+    out += {k[v >> 18], k[(v >> 12) & 63], '=', '='};
+  } else if (i + 2 == in.size()) {
+    const unsigned v = (unsigned char)in[i] << 16 | (unsigned char)in[i + 1] << 8;
+    out += {k[v >> 18], k[(v >> 12) & 63], k[(v >> 6) & 63], '='};
+  }
+  return out;
+}
+
+void expect_gltf_triangle(const ImportedMesh& m) {
+  ASSERT_EQ(triangles(m), 1u);
+  const TriangleMesh& p = m.parts[0];
+  EXPECT_NEAR(p.color.r, 0.1, 1e-6);
+  EXPECT_NEAR(p.color.b, 0.3, 1e-6);
+  // Node transforms: scale 2 then translate (5, 0, 0).
+  EXPECT_NEAR(glm::length(p.vertex(p.indices[0]) - glm::dvec3(5, 0, 0)), 0.0, 1e-6);
+  EXPECT_NEAR(glm::length(p.vertex(p.indices[1]) - glm::dvec3(7, 0, 0)), 0.0, 1e-6);
+  EXPECT_NEAR(total_area(m), 2.0, 1e-6);
+}
+
+TEST(MeshImport, GltfWithEmbeddedBufferAndNodeTransforms) {
+  const std::string buffer = triangle_buffer();
+  const std::string path =
+      write_file("tiny.gltf", gltf_json("data:application/octet-stream;base64," + base64(buffer), buffer.size()));
+  expect_gltf_triangle(import_mesh(path));
+}
+
+TEST(MeshImport, BinaryGlb) {
+  std::string json = gltf_json("", triangle_buffer().size());
+  while (json.size() % 4) json += ' ';
+  const std::string bin = triangle_buffer();  // 44 bytes, already a multiple of 4
+  const auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+  const std::string glb = "glTF" + u32(2) + u32(12 + 8 + json.size() + 8 + bin.size()) + u32(json.size()) + "JSON" +
+                          json + u32(bin.size()) + std::string("BIN\0", 4) + bin;
+  expect_gltf_triangle(import_mesh(write_file("tiny.glb", glb)));
+}
+
+TEST(MeshImport, DegenerateTrianglesAreDroppedAndCounted) {
+  const std::string path =
+      write_file("degenerate.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\nf 1 2 3\nf 1 2 4\nf 2 2 3\n");
+  const ImportedMesh m = import_mesh(path);
+  EXPECT_EQ(triangles(m), 1u);
+  EXPECT_EQ(m.degenerate_dropped, 2u);
+}
+
+TEST(MeshImport, OnlyDegenerateTrianglesIsAnError) {
+  expect_data_error(write_file("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n"), "zero area");
+}
+
+TEST(MeshImport, MissingFileIsNoInput) {
+  expect_data_error((scratch_dir() / "no-such-mesh.obj").string(), "cannot open", ExitCode::NoInput);
+}
+
+TEST(MeshImport, UnreadableContentIsADataError) {
+  expect_data_error(write_file("garbage.ply", "ply\nthis is not a ply file\n"), "cannot read mesh");
+  expect_data_error(write_file("empty.obj", ""), "");
+}
+
+TEST(MeshImport, IndexOutOfRangeIsADataError) {
+  expect_data_error(write_file("range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"), "");
+  expect_data_error(write_file("range.ply",
+                               "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                               "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                               "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n"),
+                    "");
+}
+
+TEST(MeshImport, NonFiniteVertexIsADataError) {
+  expect_data_error(write_file("nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"), "");
+}
+
+}  // namespace
+}  // namespace pathcast::scene
