@@ -13,6 +13,8 @@
 // any thread count, tile size, tile order or subset of frames.
 #pragma once
 
+#include <string_view>
+
 #include "path/camera_path.h"
 #include "render/embree_scene.h"
 #include "render/film.h"
@@ -20,8 +22,16 @@
 
 namespace pathcast::render {
 
+// Instruction set of the tile kernel. All give bit-identical images; Auto
+// picks the widest the CPU supports (a narrower one is taken when the one
+// asked for is not available).
+enum class Kernel { Auto, Baseline, Avx2, Avx512 };
+Kernel best_kernel();
+std::string_view to_string(Kernel kernel);
+
 struct FrameOptions {
   int tile_size = 32;  // pixels per tile side; any value >= 1 gives the same image
+  Kernel kernel = Kernel::Auto;
 };
 
 // Renders `frame_number` seen from `pose` into `film` (resized to

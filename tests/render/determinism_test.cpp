@@ -36,11 +36,13 @@ void expect_identical(const Film& a, const Film& b) {
   EXPECT_TRUE(same_bits(a.albedo, b.albedo));
 }
 
-Film render_with(const EmbreeScene& scene, const scene::RenderSettings& s, int frame, int threads, int tile) {
+Film render_with(const EmbreeScene& scene, const scene::RenderSettings& s, int frame, int threads, int tile,
+                 Kernel kernel = Kernel::Auto) {
   const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   Film film;
   FrameOptions options;
   options.tile_size = tile;
+  options.kernel = kernel;
   render_frame(scene, inside_pose(), s, frame, film, options);
   return film;
 }
@@ -59,9 +61,21 @@ TEST_P(Determinism, SameBitsForAnyThreadCountAndTileSize) {
   expect_identical(reference, render_with(scene, s, 7, 2, 1));
 }
 
+TEST_P(Determinism, SameBitsForEveryInstructionSet) {
+  const EmbreeScene scene(mixed_scene(), {}, {});
+  const scene::RenderSettings s = testing::settings(50, 38, GetParam(), 2, 3);
+  const Film reference = render_with(scene, s, 4, 2, 32, Kernel::Baseline);
+  // On a CPU without AVX2/AVX-512 these fall back to narrower kernels and the
+  // comparison is weaker, never wrong.
+  expect_identical(reference, render_with(scene, s, 4, 2, 32, Kernel::Avx2));
+  expect_identical(reference, render_with(scene, s, 4, 2, 32, Kernel::Avx512));
+  expect_identical(reference, render_with(scene, s, 4, 2, 32, Kernel::Auto));
+}
+
 INSTANTIATE_TEST_SUITE_P(Integrators, Determinism,
                          ::testing::Values(scene::Integrator::Shaded, scene::Integrator::Ao,
-                                           scene::Integrator::Depth));
+                                           scene::Integrator::Normals, scene::Integrator::Depth,
+                                           scene::Integrator::Albedo));
 
 TEST(Determinism, SceneBuiltUnderOtherThreadCountsRendersTheSame) {
   Film a, b;

@@ -1,0 +1,121 @@
+// The tile loop body: 4×4-pixel blocks of a tile, staged and streamed to the
+// Film (internal to render/, included by frame_renderer.cpp only).
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include "render/shading.h"
+
+namespace pathcast::render::kernel {
+
+// Copies n floats to the Film with streaming (non-temporal) stores where the
+// target is 16-byte aligned: a frame's AOVs (44 bytes a pixel) are far larger
+// than the caches, and ordinary stores would first read every line back in.
+inline void stream_copy(float* dst, const float* src, std::size_t n) {
+#if defined(__SSE2__)
+  std::size_t i = 0;
+  for (; i < n && (reinterpret_cast<std::uintptr_t>(dst + i) & 15u) != 0; ++i) dst[i] = src[i];
+  for (; i + 4 <= n; i += 4) _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
+  for (; i < n; ++i) dst[i] = src[i];
+#else
+  std::memcpy(dst, src, n * sizeof(float));
+#endif
+}
+
+// A tile's pixels are written here first, then copied to the Film row by row:
+// a 4×4 block touches 16 rows of 4 Film buffers, which in a large image are
+// all different cache lines; a staged row is one long sequential write.
+constexpr int kStage = 32;  // pixels per side; a multiple of the 4-pixel block
+struct Stage {
+  alignas(64) float rgba[4 * kStage * kStage];
+  alignas(64) float depth[kStage * kStage];
+  alignas(64) float normal[3 * kStage * kStage];
+  alignas(64) float albedo[3 * kStage * kStage];
+};
+
+// Calls f(lane, stage index) for the lanes of a block inside [.., x_end) × [.., y_end);
+// (sx, sy) is the block's place in the stage.
+template <typename F>
+inline void for_each_inside(int bx, int by, int x_end, int y_end, int sx, int sy, F&& f) {
+  const int columns = std::min(4, x_end - bx), rows = std::min(4, y_end - by);
+  for (int r = 0; r < rows; ++r)
+    for (int col = 0; col < columns; ++col) f(4 * r + col, (sy + r) * kStage + sx + col);
+}
+
+// One 4×4 block whose top-left pixel is (bx, by), staged at (sx, sy); lanes
+// outside [x_end, y_end) are inactive.
+inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y_end, Stage& stage, int sx, int sy) {
+  Mask inside;
+  Points centre;
+  for (int j = 0; j < kLanes; ++j) {
+    const int x = lane_x(bx, j), y = lane_y(by, j);
+    inside.lane[j] = (x < x_end) & (y < y_end) ? -1 : 0;
+    centre.sx[j] = static_cast<float>(x) + 0.5f;
+    centre.sy[j] = static_cast<float>(y) + 0.5f;
+  }
+  const bool origins = casts_secondary_rays(c.integrator);
+  Surface surface;
+  Beauty beauty;
+  // The pixel-centre ray gives Z, N and albedo (SPEC §7); with spp = 1 it is
+  // also the one beauty sample, otherwise it is cast in addition.
+  packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, centre, origins && c.spp == 1, surface);
+  for_each_inside(bx, by, x_end, y_end, sx, sy, [&](int j, int i) {
+    stage.depth[i] = surface.depth[j];
+    stage.normal[3 * i] = surface.nx[j], stage.normal[3 * i + 1] = surface.ny[j], stage.normal[3 * i + 2] = surface.nz[j];
+    stage.albedo[3 * i] = surface.ar[j], stage.albedo[3 * i + 1] = surface.ag[j], stage.albedo[3 * i + 2] = surface.ab[j];
+  });
+  if (c.spp == 1) {
+    shade_sample(c, surface, bx, by, 0, beauty);
+  } else {
+    alignas(64) std::uint32_t shift_x[kLanes], shift_y[kLanes];
+    for (int j = 0; j < kLanes; ++j) {
+      shift_x[j] = random_bits(c.frame, lane_x(bx, j), lane_y(by, j), 0, kPixelX);
+      shift_y[j] = random_bits(c.frame, lane_x(bx, j), lane_y(by, j), 0, kPixelY);
+    }
+    for (int sample = 0; sample < c.spp; ++sample) {
+      // Sample `sample` of the pixel's digitally shifted (0,2)-sequence.
+      const std::uint32_t ux = van_der_corput(static_cast<std::uint32_t>(sample));
+      const std::uint32_t uy = sobol2(static_cast<std::uint32_t>(sample));
+      Points points;
+      for (int j = 0; j < kLanes; ++j) {
+        points.sx[j] = static_cast<float>(lane_x(bx, j)) + unit_float(ux ^ shift_x[j]);
+        points.sy[j] = static_cast<float>(lane_y(by, j)) + unit_float(uy ^ shift_y[j]);
+      }
+      packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, points, origins, surface);
+      shade_sample(c, surface, bx, by, sample, beauty);
+    }
+  }
+  const float inv = 1.0f / static_cast<float>(c.spp);
+  for_each_inside(bx, by, x_end, y_end, sx, sy, [&](int j, int i) {
+    float* p = &stage.rgba[4 * i];
+    p[0] = beauty.r[j] * inv, p[1] = beauty.g[j] * inv, p[2] = beauty.b[j] * inv, p[3] = beauty.hits[j] * inv;
+  });
+}
+
+// Renders the pixels [x0, x1) × [y0, y1) of a tile, at most kStage on a side,
+// whose blocks start at (x0, y0); blocks are clipped to the tile's end (tx1, ty1).
+inline void render_part(const FrameContext& c, int x0, int y0, int x1, int y1, int tx1, int ty1) {
+  Stage stage;
+  for (int by = y0; by < y1; by += 4)
+    for (int bx = x0; bx < x1; bx += 4) render_block(c, bx, by, tx1, ty1, stage, bx - x0, by - y0);
+  Film& film = *c.film;
+  const auto w = static_cast<std::size_t>(x1 - x0);
+  for (int y = y0; y < y1; ++y) {
+    const std::size_t i = film.index(x0, y), s = static_cast<std::size_t>(y - y0) * kStage;
+    stream_copy(&film.rgba[4 * i], &stage.rgba[4 * s], 4 * w);
+    stream_copy(&film.depth[i], &stage.depth[s], w);
+    stream_copy(&film.normal[3 * i], &stage.normal[3 * s], 3 * w);
+    stream_copy(&film.albedo[3 * i], &stage.albedo[3 * s], 3 * w);
+  }
+#if defined(__SSE2__)
+  _mm_sfence();  // streaming stores are weakly ordered: make them visible before the tile is reported done
+#endif
+}
+
+}  // namespace pathcast::render::kernel
