@@ -144,15 +144,17 @@ struct EmbreeScene::Impl {
     for (const auto& sphere : geometry.spheres) add_sphere(sphere);
     rtcCommitScene(scene);
     check("building the scene");
+    const std::size_t geometries = albedo.size();
+    albedo.emplace_back(0.0f);  // the miss entry
     stats.build_seconds = seconds_since(start);
-    stats.geometries = albedo.size();
+    stats.geometries = geometries;
     stats.degenerate_dropped = geometry.degenerate_dropped;
     stats.memory_bytes = memory.load();
     stats.peak_memory_bytes = peak.load();
     RTCBounds b;
     rtcGetSceneBounds(scene, &b);
     check("reading the bounds");
-    stats.empty = albedo.empty();
+    stats.empty = geometries == 0;
     if (!stats.empty) {
       stats.bounds_min = {b.lower_x, b.lower_y, b.lower_z};
       stats.bounds_max = {b.upper_x, b.upper_y, b.upper_z};
@@ -185,7 +187,7 @@ EmbreeScene& EmbreeScene::operator=(EmbreeScene&&) noexcept = default;
 
 RTCScene EmbreeScene::handle() const { return impl_->scene; }
 const glm::vec3* EmbreeScene::albedo_table() const { return impl_->albedo.data(); }
-std::size_t EmbreeScene::geometry_count() const { return impl_->albedo.size(); }
+std::size_t EmbreeScene::geometry_count() const { return impl_->albedo.size() - 1; }
 const Lighting& EmbreeScene::lighting() const { return impl_->lighting; }
 const SceneStats& EmbreeScene::stats() const { return impl_->stats; }
 double EmbreeScene::extent() const { return impl_->extent; }

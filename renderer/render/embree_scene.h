@@ -50,7 +50,8 @@ class EmbreeScene {
   EmbreeScene& operator=(EmbreeScene&&) noexcept;
 
   RTCScene handle() const;
-  // Linear RGB albedo by Embree geomID.
+  // Linear RGB albedo by Embree geomID, plus a zero entry at index
+  // geometry_count() (what a miss reads, so lookups need no branch).
   const glm::vec3* albedo_table() const;
   std::size_t geometry_count() const;
   const Lighting& lighting() const;

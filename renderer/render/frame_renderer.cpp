@@ -88,6 +88,7 @@ void render_frame(const EmbreeScene& scene, const path::Pose& pose, const scene:
 
   FrameContext c{scene.handle(),
                  scene.albedo_table(),
+                 static_cast<unsigned>(scene.geometry_count()),
                  scene.lighting(),
                  camera.basis(),
                  settings.integrator,

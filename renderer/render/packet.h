@@ -64,8 +64,10 @@ inline void fill_constant_fields(RTCRay16& ray) {
 // secondary rays, moved off the surface along the facing normal by an amount
 // that scales with the scene size `extent` and the hit's distance from the
 // world origin (float spacing grows with both).
-inline void trace_primary(RTCScene scene, const PinholeCamera::Basis& cam, const glm::vec3* albedo, float extent,
-                          const Mask& active, const Points& points, bool origins, Surface& s) {
+// `albedo` is indexed by geomID and has a zero entry at `miss_entry`.
+inline void trace_primary(RTCScene scene, const PinholeCamera::Basis& cam, const glm::vec3* albedo,
+                          unsigned miss_entry, float extent, const Mask& active, const Points& points, bool origins,
+                          Surface& s) {
   alignas(64) RTCRayHit16 rh;
   alignas(64) float inv_length[kLanes];
   const float ox = cam.origin[0], oy = cam.origin[1], oz = cam.origin[2];
@@ -109,8 +111,8 @@ inline void trace_primary(RTCScene scene, const PinholeCamera::Basis& cam, const
     nx *= facing, ny *= facing, nz *= facing;
     s.nx[j] = hit ? nx : 0.0f, s.ny[j] = hit ? ny : 0.0f, s.nz[j] = hit ? nz : 0.0f;
   }
-  for (int j = 0; j < kLanes; ++j) {  // a gather: not worth vectorising
-    const glm::vec3 a = s.hit.lane[j] ? albedo[rh.hit.geomID[j]] : glm::vec3(0.0f);
+  for (int j = 0; j < kLanes; ++j) {  // a gather; misses read the table's zero entry
+    const glm::vec3& a = albedo[s.hit.lane[j] ? rh.hit.geomID[j] : miss_entry];
     s.ar[j] = a.x, s.ag[j] = a.y, s.ab[j] = a.z;
   }
   if (!origins) return;

@@ -23,7 +23,8 @@ enum Dimension : int { kPixelX = 0, kPixelY = 1, kSkyU = 2, kSkyV = 3 };
 
 struct FrameContext {
   RTCScene scene;
-  const glm::vec3* albedo;
+  const glm::vec3* albedo;  // by geomID, zero at miss_entry
+  unsigned miss_entry;
   Lighting light;
   PinholeCamera::Basis camera;
   scene::Integrator integrator;
@@ -35,10 +36,10 @@ struct FrameContext {
   Film* film;
 };
 
-// Accumulated beauty of a packet's pixels.
+// Accumulated beauty of a packet's pixels (set by the first sample).
 struct alignas(64) Beauty {
-  float r[kLanes] = {}, g[kLanes] = {}, b[kLanes] = {};
-  float hits[kLanes] = {};
+  float r[kLanes], g[kLanes], b[kLanes];
+  float hits[kLanes];
 };
 
 // Pixel of lane j in a 4×4 block at (bx, by).
@@ -110,9 +111,10 @@ inline void light_and_occlusion(const FrameContext& c, const Surface& s, int bx,
   }
 }
 
-// Adds one beauty sample of every lane to `beauty`: the integrator's value
-// where the ray hit, the sky where it missed.
+// Adds one beauty sample of every lane to `beauty` (the first sample sets it):
+// the integrator's value where the ray hit, the sky where it missed.
 inline void shade_sample(const FrameContext& c, const Surface& s, int bx, int by, int sample, Beauty& beauty) {
+  const bool first = sample == 0;
   alignas(64) float r[kLanes], g[kLanes], b[kLanes];
   switch (c.integrator) {
     case scene::Integrator::Shaded:
@@ -139,14 +141,22 @@ inline void shade_sample(const FrameContext& c, const Surface& s, int bx, int by
       for (int j = 0; j < kLanes; ++j) r[j] = s.ar[j], g[j] = s.ag[j], b[j] = s.ab[j];
       break;
   }
+  int all_hit = -1;
+  for (int j = 0; j < kLanes; ++j) all_hit &= s.hit.lane[j];
+  if (!all_hit) {  // some lane sees the sky
+    for (int j = 0; j < kLanes; ++j) {
+      float sr, sg, sb;
+      sky_radiance(c.light, s.dir_y[j], sr, sg, sb);
+      const bool hit = s.hit.lane[j] != 0;
+      r[j] = hit ? r[j] : sr, g[j] = hit ? g[j] : sg, b[j] = hit ? b[j] : sb;
+    }
+  }
   for (int j = 0; j < kLanes; ++j) {
-    float sr, sg, sb;
-    sky_radiance(c.light, s.dir_y[j], sr, sg, sb);
-    const bool hit = s.hit.lane[j] != 0;
-    beauty.r[j] += hit ? r[j] : sr;
-    beauty.g[j] += hit ? g[j] : sg;
-    beauty.b[j] += hit ? b[j] : sb;
-    beauty.hits[j] += hit ? 1.0f : 0.0f;
+    const float h = s.hit.lane[j] ? 1.0f : 0.0f;
+    beauty.r[j] = first ? r[j] : beauty.r[j] + r[j];
+    beauty.g[j] = first ? g[j] : beauty.g[j] + g[j];
+    beauty.b[j] = first ? b[j] : beauty.b[j] + b[j];
+    beauty.hits[j] = first ? h : beauty.hits[j] + h;
   }
 }
 

@@ -39,18 +39,15 @@ struct Stage {
   alignas(64) float albedo[3 * kStage * kStage];
 };
 
-// Calls f(lane, stage index) for the lanes of a block inside [.., x_end) × [.., y_end);
-// (sx, sy) is the block's place in the stage.
-template <typename F>
-inline void for_each_inside(int bx, int by, int x_end, int y_end, int sx, int sy, F&& f) {
-  const int columns = std::min(4, x_end - bx), rows = std::min(4, y_end - by);
-  for (int r = 0; r < rows; ++r)
-    for (int col = 0; col < columns; ++col) f(4 * r + col, (sy + r) * kStage + sx + col);
-}
+// Stage index of lane j of the block staged at (sx, sy). A block always fits
+// in the stage (sx, sy are multiples of 4 below kStage), so all 16 lanes are
+// written with fixed-size loops; lanes outside the image are never copied out.
+inline int stage_index(int sx, int sy, int j) { return (sy + (j >> 2)) * kStage + sx + (j & 3); }
 
 // One 4×4 block whose top-left pixel is (bx, by), staged at (sx, sy); lanes
 // outside [x_end, y_end) are inactive.
 inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y_end, Stage& stage, int sx, int sy) {
+  static_assert(kStage % 4 == 0, "blocks must tile the stage");
   Mask inside;
   Points centre;
   for (int j = 0; j < kLanes; ++j) {
@@ -64,12 +61,13 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
   Beauty beauty;
   // The pixel-centre ray gives Z, N and albedo (SPEC §7); with spp = 1 it is
   // also the one beauty sample, otherwise it is cast in addition.
-  packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, centre, origins && c.spp == 1, surface);
-  for_each_inside(bx, by, x_end, y_end, sx, sy, [&](int j, int i) {
+  packet::trace_primary(c.scene, c.camera, c.albedo, c.miss_entry, c.extent, inside, centre, origins && c.spp == 1, surface);
+  for (int j = 0; j < kLanes; ++j) {
+    const int i = stage_index(sx, sy, j);
     stage.depth[i] = surface.depth[j];
     stage.normal[3 * i] = surface.nx[j], stage.normal[3 * i + 1] = surface.ny[j], stage.normal[3 * i + 2] = surface.nz[j];
     stage.albedo[3 * i] = surface.ar[j], stage.albedo[3 * i + 1] = surface.ag[j], stage.albedo[3 * i + 2] = surface.ab[j];
-  });
+  }
   if (c.spp == 1) {
     shade_sample(c, surface, bx, by, 0, beauty);
   } else {
@@ -87,15 +85,15 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
         points.sx[j] = static_cast<float>(lane_x(bx, j)) + unit_float(ux ^ shift_x[j]);
         points.sy[j] = static_cast<float>(lane_y(by, j)) + unit_float(uy ^ shift_y[j]);
       }
-      packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, points, origins, surface);
+      packet::trace_primary(c.scene, c.camera, c.albedo, c.miss_entry, c.extent, inside, points, origins, surface);
       shade_sample(c, surface, bx, by, sample, beauty);
     }
   }
   const float inv = 1.0f / static_cast<float>(c.spp);
-  for_each_inside(bx, by, x_end, y_end, sx, sy, [&](int j, int i) {
-    float* p = &stage.rgba[4 * i];
+  for (int j = 0; j < kLanes; ++j) {
+    float* p = &stage.rgba[4 * stage_index(sx, sy, j)];
     p[0] = beauty.r[j] * inv, p[1] = beauty.g[j] * inv, p[2] = beauty.b[j] * inv, p[3] = beauty.hits[j] * inv;
-  });
+  }
 }
 
 // Renders the pixels [x0, x1) × [y0, y1) of a tile, at most kStage on a side,
