@@ -21,17 +21,17 @@ using kernel::kStage;
 using PartFunction = void (*)(const FrameContext&, int, int, int, int, int, int);
 
 __attribute__((flatten)) void part_baseline(const FrameContext& c, int x0, int y0, int x1, int y1, int tx1, int ty1) {
-  kernel::render_part(c, x0, y0, x1, y1, tx1, ty1);
+  kernel::render_part<kernel::StreamSse2>(c, x0, y0, x1, y1, tx1, ty1);
 }
 #if defined(__x86_64__) && defined(__GNUC__)
 #define PATHCAST_X86_KERNELS 1
 __attribute__((flatten, target("avx2"))) void part_avx2(const FrameContext& c, int x0, int y0, int x1, int y1, int tx1,
                                                         int ty1) {
-  kernel::render_part(c, x0, y0, x1, y1, tx1, ty1);
+  kernel::render_part<kernel::StreamSse2>(c, x0, y0, x1, y1, tx1, ty1);
 }
 __attribute__((flatten, target("avx512f,avx512vl,avx512bw,avx512dq,avx2"))) void part_avx512(
     const FrameContext& c, int x0, int y0, int x1, int y1, int tx1, int ty1) {
-  kernel::render_part(c, x0, y0, x1, y1, tx1, ty1);
+  kernel::render_part<kernel::StreamAvx512>(c, x0, y0, x1, y1, tx1, ty1);
 }
 #endif
 

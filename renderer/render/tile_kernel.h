@@ -6,7 +6,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
-#if defined(__SSE2__)
+#if defined(__x86_64__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
@@ -14,19 +16,42 @@
 
 namespace pathcast::render::kernel {
 
-// Copies n floats to the Film with streaming (non-temporal) stores where the
-// target is 16-byte aligned: a frame's AOVs (44 bytes a pixel) are far larger
-// than the caches, and ordinary stores would first read every line back in.
-inline void stream_copy(float* dst, const float* src, std::size_t n) {
+// Copies n floats to the Film with streaming (non-temporal) stores: a
+// frame's AOVs (44 bytes a pixel) are far larger than the caches, and
+// ordinary stores would first read every line back in. The widest aligned
+// stores go in the middle; the ends are narrower.
+struct StreamSse2 {
+  static void copy(float* dst, const float* src, std::size_t n) {
 #if defined(__SSE2__)
-  std::size_t i = 0;
-  for (; i < n && (reinterpret_cast<std::uintptr_t>(dst + i) & 15u) != 0; ++i) dst[i] = src[i];
-  for (; i + 4 <= n; i += 4) _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
-  for (; i < n; ++i) dst[i] = src[i];
+    std::size_t i = 0;
+    for (; i < n && (reinterpret_cast<std::uintptr_t>(dst + i) & 15u) != 0; ++i) dst[i] = src[i];
+    for (; i + 4 <= n; i += 4) _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
+    for (; i < n; ++i) dst[i] = src[i];
 #else
-  std::memcpy(dst, src, n * sizeof(float));
+    std::memcpy(dst, src, n * sizeof(float));
 #endif
-}
+  }
+  static void fence() {
+#if defined(__SSE2__)
+    _mm_sfence();  // streaming stores are weakly ordered: publish them before the tile is reported done
+#endif
+  }
+};
+
+#if defined(__x86_64__) && defined(__GNUC__)
+struct StreamAvx512 {
+  __attribute__((target("avx512f"))) static void copy(float* dst, const float* src, std::size_t n) {
+    std::size_t i = 0;
+    for (; i < n && (reinterpret_cast<std::uintptr_t>(dst + i) & 15u) != 0; ++i) dst[i] = src[i];
+    for (; i + 4 <= n && (reinterpret_cast<std::uintptr_t>(dst + i) & 63u) != 0; i += 4)
+      _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
+    for (; i + 16 <= n; i += 16) _mm512_stream_ps(dst + i, _mm512_loadu_ps(src + i));
+    for (; i + 4 <= n; i += 4) _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
+    for (; i < n; ++i) dst[i] = src[i];
+  }
+  static void fence() { _mm_sfence(); }
+};
+#endif
 
 // A tile's pixels are written here first, then copied to the Film row by row:
 // a 4×4 block touches 16 rows of 4 Film buffers, which in a large image are
@@ -98,6 +123,7 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
 
 // Renders the pixels [x0, x1) × [y0, y1) of a tile, at most kStage on a side,
 // whose blocks start at (x0, y0); blocks are clipped to the tile's end (tx1, ty1).
+template <typename Stream>
 inline void render_part(const FrameContext& c, int x0, int y0, int x1, int y1, int tx1, int ty1) {
   Stage stage;
   for (int by = y0; by < y1; by += 4)
@@ -106,14 +132,12 @@ inline void render_part(const FrameContext& c, int x0, int y0, int x1, int y1, i
   const auto w = static_cast<std::size_t>(x1 - x0);
   for (int y = y0; y < y1; ++y) {
     const std::size_t i = film.index(x0, y), s = static_cast<std::size_t>(y - y0) * kStage;
-    stream_copy(&film.rgba[4 * i], &stage.rgba[4 * s], 4 * w);
-    stream_copy(&film.depth[i], &stage.depth[s], w);
-    stream_copy(&film.normal[3 * i], &stage.normal[3 * s], 3 * w);
-    stream_copy(&film.albedo[3 * i], &stage.albedo[3 * s], 3 * w);
+    Stream::copy(&film.rgba[4 * i], &stage.rgba[4 * s], 4 * w);
+    Stream::copy(&film.depth[i], &stage.depth[s], w);
+    Stream::copy(&film.normal[3 * i], &stage.normal[3 * s], 3 * w);
+    Stream::copy(&film.albedo[3 * i], &stage.albedo[3 * s], 3 * w);
   }
-#if defined(__SSE2__)
-  _mm_sfence();  // streaming stores are weakly ordered: make them visible before the tile is reported done
-#endif
+  Stream::fence();
 }
 
 }  // namespace pathcast::render::kernel
