@@ -1,7 +1,6 @@
 #include "render/camera.h"
 
 #include <cmath>
-
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 
@@ -10,10 +9,14 @@
 namespace pathcast::render {
 
 PinholeCamera::PinholeCamera(const path::Pose& pose, int width, int height)
-    : position_(pose.position), orientation_(glm::normalize(pose.orientation)), width_(width), height_(height) {
+    : position_(pose.position),
+      orientation_(glm::normalize(pose.orientation)),
+      width_(width),
+      height_(height) {
   if (width < 1 || height < 1) throw Error(ExitCode::Internal, "camera: image size must be at least 1×1");
   if (!(pose.fov_deg > 0.0 && pose.fov_deg < 180.0))
-    throw Error(ExitCode::Internal, "camera: fov_deg must be in (0, 180), found " + std::to_string(pose.fov_deg));
+    throw Error(ExitCode::Internal,
+                "camera: fov_deg must be in (0, 180), found " + std::to_string(pose.fov_deg));
   tan_half_ = std::tan(0.5 * pose.fov_deg * M_PI / 180.0);
   aspect_ = static_cast<double>(width) / static_cast<double>(height);
   const glm::dvec3 right = orientation_ * glm::dvec3(1, 0, 0) * (aspect_ * tan_half_);

@@ -9,11 +9,10 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <limits>
-#include <mutex>
-
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <limits>
+#include <mutex>
 
 namespace pathcast::render {
 
@@ -96,10 +95,10 @@ struct EmbreeScene::Impl {
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     check("creating a triangle mesh");
     // rtcSetNewGeometryBuffer pads vertex buffers for Embree's 16-byte loads.
-    auto* vertices = static_cast<float*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertex_count()));
-    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                    3 * sizeof(unsigned), mesh.triangle_count()));
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertex_count()));
+    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.triangle_count()));
     if (vertices == nullptr || indices == nullptr) {
       rtcReleaseGeometry(g);
       check("allocating mesh buffers");
@@ -115,8 +114,8 @@ struct EmbreeScene::Impl {
   void add_sphere(const scene::Sphere& sphere) {
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
     check("creating a sphere");
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
-                                                           4 * sizeof(float), 1));
+    auto* v = static_cast<float*>(
+        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
     if (v == nullptr) {
       rtcReleaseGeometry(g);
       check("allocating a sphere buffer");
@@ -133,7 +132,8 @@ struct EmbreeScene::Impl {
   void build(const scene::SceneGeometry& geometry, const EmbreeOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     open_device(options);
-    if (!geometry.spheres.empty() && !rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_POINT_GEOMETRY_SUPPORTED))
+    if (!geometry.spheres.empty() &&
+        !rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_POINT_GEOMETRY_SUPPORTED))
       throw Error(ExitCode::Internal, "Embree was built without point geometry: spheres are not supported");
     scene = rtcNewScene(device);
     check("creating the scene");

@@ -2,14 +2,14 @@
 // shared read-only by every frame (and every job) rendered from it (SPEC §6).
 #pragma once
 
+#include <embree3/rtcore.h>
+
 #include <cstddef>
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <embree3/rtcore.h>
-#include <glm/vec3.hpp>
 
 #include "render/sky.h"
 #include "scene/geometry.h"

@@ -1,8 +1,8 @@
 #include "render/frame_renderer.h"
 
-#include <string>
-
 #include <tbb/parallel_for.h>
+
+#include <string>
 
 #include "render/tile_kernel.h"
 
@@ -20,13 +20,14 @@ using kernel::kStage;
 // approximate reciprocals, so the instruction set changes speed, not output.
 using PartFunction = void (*)(const FrameContext&, int, int, int, int, int, int);
 
-__attribute__((flatten)) void part_baseline(const FrameContext& c, int x0, int y0, int x1, int y1, int tx1, int ty1) {
+__attribute__((flatten)) void part_baseline(const FrameContext& c, int x0, int y0, int x1, int y1, int tx1,
+                                            int ty1) {
   kernel::render_part<kernel::StreamSse2>(c, x0, y0, x1, y1, tx1, ty1);
 }
 #if defined(__x86_64__) && defined(__GNUC__)
 #define PATHCAST_X86_KERNELS 1
-__attribute__((flatten, target("avx2"))) void part_avx2(const FrameContext& c, int x0, int y0, int x1, int y1, int tx1,
-                                                        int ty1) {
+__attribute__((flatten, target("avx2"))) void part_avx2(const FrameContext& c, int x0, int y0, int x1, int y1,
+                                                        int tx1, int ty1) {
   kernel::render_part<kernel::StreamSse2>(c, x0, y0, x1, y1, tx1, ty1);
 }
 __attribute__((flatten, target("avx512f,avx512vl,avx512bw,avx512dq,avx2"))) void part_avx512(
@@ -52,10 +53,13 @@ Kernel supported_kernel(Kernel wanted) {
 PartFunction part_function(Kernel kernel) {
   switch (supported_kernel(kernel)) {
 #if defined(PATHCAST_X86_KERNELS)
-    case Kernel::Avx512: return &part_avx512;
-    case Kernel::Avx2: return &part_avx2;
+    case Kernel::Avx512:
+      return &part_avx512;
+    case Kernel::Avx2:
+      return &part_avx2;
 #endif
-    default: return &part_baseline;
+    default:
+      return &part_baseline;
   }
 }
 
@@ -69,10 +73,14 @@ Kernel best_kernel() { return supported_kernel(Kernel::Auto); }
 
 std::string_view to_string(Kernel kernel) {
   switch (kernel) {
-    case Kernel::Auto: return "auto";
-    case Kernel::Baseline: return "baseline";
-    case Kernel::Avx2: return "avx2";
-    case Kernel::Avx512: return "avx512";
+    case Kernel::Auto:
+      return "auto";
+    case Kernel::Baseline:
+      return "baseline";
+    case Kernel::Avx2:
+      return "avx2";
+    case Kernel::Avx512:
+      return "avx512";
   }
   return "unknown";
 }
@@ -84,7 +92,8 @@ void render_frame(const EmbreeScene& scene, const path::Pose& pose, const scene:
   check(settings.ao_samples >= 0, "ao_samples must not be negative");
   check(options.tile_size >= 1, "tile size must be at least 1");
   const PinholeCamera camera(pose, settings.width, settings.height);
-  if (film.width != settings.width || film.height != settings.height) film.resize(settings.width, settings.height);
+  if (film.width != settings.width || film.height != settings.height)
+    film.resize(settings.width, settings.height);
 
   FrameContext c{scene.handle(),
                  scene.albedo_table(),

@@ -4,11 +4,11 @@
 // operations on every lane: a pixel never depends on its packet neighbours.
 #pragma once
 
+#include <embree3/rtcore.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <embree3/rtcore.h>
 
 #include "render/camera.h"
 #include "render/sky.h"
@@ -66,8 +66,8 @@ inline void fill_constant_fields(RTCRay16& ray) {
 // world origin (float spacing grows with both).
 // `albedo` is indexed by geomID and has a zero entry at `miss_entry`.
 inline void trace_primary(RTCScene scene, const PinholeCamera::Basis& cam, const glm::vec3* albedo,
-                          unsigned miss_entry, float extent, const Mask& active, const Points& points, bool origins,
-                          Surface& s) {
+                          unsigned miss_entry, float extent, const Mask& active, const Points& points,
+                          bool origins, Surface& s) {
   alignas(64) RTCRayHit16 rh;
   alignas(64) float inv_length[kLanes];
   const float ox = cam.origin[0], oy = cam.origin[1], oz = cam.origin[2];

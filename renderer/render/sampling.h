@@ -13,7 +13,8 @@ namespace pathcast::render {
 inline std::uint32_t rotl32(std::uint32_t x, int r) { return (x << r) | (x >> (32 - r)); }
 
 // MurmurHash3-style mixing of five words, then its 32-bit finaliser.
-inline std::uint32_t hash5(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d, std::uint32_t e) {
+inline std::uint32_t hash5(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d,
+                           std::uint32_t e) {
   std::uint32_t h = 0x9747b28cu;
   const std::uint32_t words[5] = {a, b, c, d, e};
   for (std::uint32_t k : words) {
@@ -35,8 +36,9 @@ inline std::uint32_t hash5(std::uint32_t a, std::uint32_t b, std::uint32_t c, st
 
 // The random bits of (frame, pixel, sample, dimension).
 inline std::uint32_t random_bits(int frame, int x, int y, int sample, int dimension) {
-  return hash5(static_cast<std::uint32_t>(frame), static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y),
-               static_cast<std::uint32_t>(sample), static_cast<std::uint32_t>(dimension));
+  return hash5(static_cast<std::uint32_t>(frame), static_cast<std::uint32_t>(x),
+               static_cast<std::uint32_t>(y), static_cast<std::uint32_t>(sample),
+               static_cast<std::uint32_t>(dimension));
 }
 
 // 32 random bits -> [0, 1): the top 24 bits, exactly representable in float.
@@ -64,8 +66,8 @@ inline std::uint32_t sobol2(std::uint32_t i) {
 // Taylor polynomials on [−π/4, π/4] (error < 4e-7), plain arithmetic and
 // selects only, so the compiler can vectorise it across lanes.
 inline void sincos_turns(float turns, float& s, float& c) {
-  const float q = turns * 4.0f;                              // [0, 4)
-  const int quadrant = static_cast<int>(q + 0.5f);           // nearest quarter turn, 0..4
+  const float q = turns * 4.0f;                                         // [0, 4)
+  const int quadrant = static_cast<int>(q + 0.5f);                      // nearest quarter turn, 0..4
   const float x = (q - static_cast<float>(quadrant)) * 1.57079632679f;  // [−π/4, π/4]
   const float x2 = x * x;
   const float sp = x * (1.0f + x2 * (-1.0f / 6 + x2 * (1.0f / 120 + x2 * (-1.0f / 5040))));

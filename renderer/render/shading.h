@@ -55,8 +55,9 @@ inline bool casts_secondary_rays(scene::Integrator integrator) {
 // sky_visible = the unoccluded fraction of the N cosine-weighted rays.
 // Cosine-weighted sampling makes the plain mean of the visible sky radiance
 // an estimate of (1/π)∫ L_sky·V·cos dω.
-inline void light_and_occlusion(const FrameContext& c, const Surface& s, int bx, int by, int sample, float lr[kLanes],
-                         float lg[kLanes], float lb[kLanes], float sky_visible[kLanes]) {
+inline void light_and_occlusion(const FrameContext& c, const Surface& s, int bx, int by, int sample,
+                                float lr[kLanes], float lg[kLanes], float lb[kLanes],
+                                float sky_visible[kLanes]) {
   for (int j = 0; j < kLanes; ++j) lr[j] = lg[j] = lb[j] = sky_visible[j] = 0.0f;
   const bool shaded = c.integrator == scene::Integrator::Shaded;
   if (shaded) {
@@ -73,7 +74,8 @@ inline void light_and_occlusion(const FrameContext& c, const Surface& s, int bx,
       packet::trace_occlusion(c.scene, lit, s, to_sun, visible);
       for (int j = 0; j < kLanes; ++j) {
         const float e = visible[j] * cosine[j];
-        lr[j] = c.light.sun_radiance.x * e, lg[j] = c.light.sun_radiance.y * e, lb[j] = c.light.sun_radiance.z * e;
+        lr[j] = c.light.sun_radiance.x * e, lg[j] = c.light.sun_radiance.y * e,
+        lb[j] = c.light.sun_radiance.z * e;
       }
     }
   }
@@ -113,7 +115,8 @@ inline void light_and_occlusion(const FrameContext& c, const Surface& s, int bx,
 
 // Adds one beauty sample of every lane to `beauty` (the first sample sets it):
 // the integrator's value where the ray hit, the sky where it missed.
-inline void shade_sample(const FrameContext& c, const Surface& s, int bx, int by, int sample, Beauty& beauty) {
+inline void shade_sample(const FrameContext& c, const Surface& s, int bx, int by, int sample,
+                         Beauty& beauty) {
   const bool first = sample == 0;
   alignas(64) float r[kLanes], g[kLanes], b[kLanes];
   switch (c.integrator) {
@@ -122,7 +125,8 @@ inline void shade_sample(const FrameContext& c, const Surface& s, int bx, int by
       alignas(64) float lr[kLanes], lg[kLanes], lb[kLanes], sky_visible[kLanes];
       light_and_occlusion(c, s, bx, by, sample, lr, lg, lb, sky_visible);
       if (c.integrator == scene::Integrator::Shaded) {
-        for (int j = 0; j < kLanes; ++j) r[j] = s.ar[j] * lr[j], g[j] = s.ag[j] * lg[j], b[j] = s.ab[j] * lb[j];
+        for (int j = 0; j < kLanes; ++j)
+          r[j] = s.ar[j] * lr[j], g[j] = s.ag[j] * lg[j], b[j] = s.ab[j] * lb[j];
       } else {
         const float open = c.ao_samples > 0 ? 0.0f : 1.0f;  // no rays: nothing is known to occlude
         for (int j = 0; j < kLanes; ++j) r[j] = g[j] = b[j] = sky_visible[j] + open;

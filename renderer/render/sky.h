@@ -3,7 +3,6 @@
 #pragma once
 
 #include <algorithm>
-
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 

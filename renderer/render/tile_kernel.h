@@ -71,7 +71,8 @@ inline int stage_index(int sx, int sy, int j) { return (sy + (j >> 2)) * kStage 
 
 // One 4×4 block whose top-left pixel is (bx, by), staged at (sx, sy); lanes
 // outside [x_end, y_end) are inactive.
-inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y_end, Stage& stage, int sx, int sy) {
+inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y_end, Stage& stage, int sx,
+                         int sy) {
   static_assert(kStage % 4 == 0, "blocks must tile the stage");
   Mask inside;
   Points centre;
@@ -86,12 +87,15 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
   Beauty beauty;
   // The pixel-centre ray gives Z, N and albedo (SPEC §7); with spp = 1 it is
   // also the one beauty sample, otherwise it is cast in addition.
-  packet::trace_primary(c.scene, c.camera, c.albedo, c.miss_entry, c.extent, inside, centre, origins && c.spp == 1, surface);
+  packet::trace_primary(c.scene, c.camera, c.albedo, c.miss_entry, c.extent, inside, centre,
+                        origins && c.spp == 1, surface);
   for (int j = 0; j < kLanes; ++j) {
     const int i = stage_index(sx, sy, j);
     stage.depth[i] = surface.depth[j];
-    stage.normal[3 * i] = surface.nx[j], stage.normal[3 * i + 1] = surface.ny[j], stage.normal[3 * i + 2] = surface.nz[j];
-    stage.albedo[3 * i] = surface.ar[j], stage.albedo[3 * i + 1] = surface.ag[j], stage.albedo[3 * i + 2] = surface.ab[j];
+    stage.normal[3 * i] = surface.nx[j], stage.normal[3 * i + 1] = surface.ny[j],
+                     stage.normal[3 * i + 2] = surface.nz[j];
+    stage.albedo[3 * i] = surface.ar[j], stage.albedo[3 * i + 1] = surface.ag[j],
+                     stage.albedo[3 * i + 2] = surface.ab[j];
   }
   if (c.spp == 1) {
     shade_sample(c, surface, bx, by, 0, beauty);
@@ -110,7 +114,8 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
         points.sx[j] = static_cast<float>(lane_x(bx, j)) + unit_float(ux ^ shift_x[j]);
         points.sy[j] = static_cast<float>(lane_y(by, j)) + unit_float(uy ^ shift_y[j]);
       }
-      packet::trace_primary(c.scene, c.camera, c.albedo, c.miss_entry, c.extent, inside, points, origins, surface);
+      packet::trace_primary(c.scene, c.camera, c.albedo, c.miss_entry, c.extent, inside, points, origins,
+                            surface);
       shade_sample(c, surface, bx, by, sample, beauty);
     }
   }

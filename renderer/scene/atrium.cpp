@@ -13,9 +13,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <string>
-
 #include <glm/geometric.hpp>
+#include <string>
 
 #include "scene/mesh_builder.h"
 
@@ -23,7 +22,19 @@ namespace pathcast::scene {
 
 namespace {
 
-enum Material { FloorLight, FloorDark, Carpet, Marble, Accent, Stone, Trim, Plaster, Ochre, Wood, kMaterialCount };
+enum Material {
+  FloorLight,
+  FloorDark,
+  Carpet,
+  Marble,
+  Accent,
+  Stone,
+  Trim,
+  Plaster,
+  Ochre,
+  Wood,
+  kMaterialCount
+};
 
 struct MaterialInfo {
   const char* name;
@@ -43,21 +54,21 @@ constexpr std::array<MaterialInfo, kMaterialCount> kMaterials{{
 }};
 
 // Layout constants.
-constexpr double kHalf = 10.0;           // half footprint
-constexpr double kNave = 3.5;            // colonnade line |x|
-constexpr int kColumns = 10;             // per colonnade, at z = -9, -7, ..., 9
+constexpr double kHalf = 10.0;  // half footprint
+constexpr double kNave = 3.5;   // colonnade line |x|
+constexpr int kColumns = 10;    // per colonnade, at z = -9, -7, ..., 9
 constexpr double kSpacing = 2.0;
-constexpr double kColumnTop = 3.75;      // abacus top = arch springing
-constexpr double kWallTop = 5.0;         // arcade wall top = gallery floor
+constexpr double kColumnTop = 3.75;  // abacus top = arch springing
+constexpr double kWallTop = 5.0;     // arcade wall top = gallery floor
 constexpr double kEntablatureTop = 5.35;
 constexpr double kGalleryTop = 6.95;
-constexpr double kBeamTop = 7.25;        // vault springing
+constexpr double kBeamTop = 7.25;  // vault springing
 constexpr double kRoofTop = 7.5;
-constexpr double kOuterWall = 9.7;       // inner face of the outer walls
-constexpr double kArchInner = 0.64;      // intrados radius (meets the abacus edges)
-constexpr double kArcadeHalf = 0.25;     // arcade wall half thickness
-constexpr double kVaultA = 3.2;          // vault half span (horizontal semi-axis)
-constexpr double kVaultB = 2.0;          // vault rise (vertical semi-axis)
+constexpr double kOuterWall = 9.7;                  // inner face of the outer walls
+constexpr double kArchInner = 0.64;                 // intrados radius (meets the abacus edges)
+constexpr double kArcadeHalf = 0.25;                // arcade wall half thickness
+constexpr double kVaultA = 3.2;                     // vault half span (horizontal semi-axis)
+constexpr double kVaultB = 2.0;                     // vault rise (vertical semi-axis)
 constexpr double kVaultOpen = 56.0 * M_PI / 180.0;  // vault ends here; above is the skylight
 constexpr int kBenches = 8;
 
@@ -65,12 +76,15 @@ double column_z(int i) { return -kHalf + 1.0 + kSpacing * i; }
 
 // Tessellation from the density k (continuous; every count is non-decreasing in k).
 struct Detail {
-  int column_segments, base_steps, shaft_steps, capital_steps, gallery_segments, arch_steps, rib_steps, floor_subdiv;
+  int column_segments, base_steps, shaft_steps, capital_steps, gallery_segments, arch_steps, rib_steps,
+      floor_subdiv;
 };
 Detail detail_for(double k) {
-  const auto at_least = [k](int minimum, double per_k) { return std::max(minimum, static_cast<int>(std::lround(per_k * k))); };
-  return {at_least(8, 10), at_least(1, 3), at_least(2, 6), at_least(1, 3), at_least(6, 7), at_least(6, 12),
-          at_least(4, 8), at_least(1, 2)};
+  const auto at_least = [k](int minimum, double per_k) {
+    return std::max(minimum, static_cast<int>(std::lround(per_k * k)));
+  };
+  return {at_least(8, 10), at_least(1, 3),  at_least(2, 6), at_least(1, 3),
+          at_least(6, 7),  at_least(6, 12), at_least(4, 8), at_least(1, 2)};
 }
 
 // Deterministic generator from the seed (splitmix64): same numbers on every platform.
@@ -130,8 +144,8 @@ class Builder {
         const glm::dvec3 base(side * kNave, 0.0, column_z(i));
         column(accent ? Accent : Marble, base, profile, 1.0, 1.0, detail_.column_segments);
         const double gallery_scale = (kGalleryTop - kEntablatureTop) / kColumnTop;
-        column(accent ? Accent : Marble, base + glm::dvec3(0, kEntablatureTop, 0), profile, gallery_scale, 0.6,
-               detail_.gallery_segments);
+        column(accent ? Accent : Marble, base + glm::dvec3(0, kEntablatureTop, 0), profile, gallery_scale,
+               0.6, detail_.gallery_segments);
         if (i + 1 < kColumns) arcade_bay(side, column_z(i) + 0.5 * kSpacing);
         sorted_box(Stone, {side * (kOuterWall - 0.15), 0.0, column_z(i) - 0.3},
                    {side * kOuterWall, kWallTop, column_z(i) + 0.3});  // pilaster
@@ -139,7 +153,8 @@ class Builder {
     for (int side = -1; side <= 1; side += 2) {
       const double s = side;
       sorted_box(Stone, {s * (kNave - 0.4), kWallTop, -kHalf}, {s * (kNave + 0.4), kEntablatureTop, kHalf});
-      sorted_box(Stone, {s * (kNave + 0.4), kWallTop, -kHalf}, {s * kOuterWall, 5.3, kHalf});  // gallery floor
+      sorted_box(Stone, {s * (kNave + 0.4), kWallTop, -kHalf},
+                 {s * kOuterWall, 5.3, kHalf});  // gallery floor
       sorted_box(Stone, {s * (kNave - 0.3), kGalleryTop, -kHalf}, {s * (kNave + 0.3), kBeamTop, kHalf});
       sorted_box(Stone, {s * (kNave + 0.3), kBeamTop, -kHalf}, {s * kHalf, kRoofTop, kHalf});  // gallery roof
       sorted_box(Ochre, {s * kOuterWall, 0.0, -kHalf}, {s * kHalf, kBeamTop, kHalf});
@@ -156,7 +171,8 @@ class Builder {
     for (int side = -1; side <= 1; side += 2)
       add_patch(parts_[Plaster], n_theta, n_z, [side](double u, double t) {
         const double theta = u * kVaultOpen;
-        return glm::dvec3(side * kVaultA * std::cos(theta), kBeamTop + kVaultB * std::sin(theta), -kHalf + 2 * kHalf * t);
+        return glm::dvec3(side * kVaultA * std::cos(theta), kBeamTop + kVaultB * std::sin(theta),
+                          -kHalf + 2 * kHalf * t);
       });
   }
 
@@ -200,8 +216,8 @@ class Builder {
   }
 
   // Plinth, lathe body and abacus; `height` and `width` scale the unit column.
-  void column(Material m, const glm::dvec3& base, const std::vector<glm::dvec2>& profile, double height, double width,
-              int segments) {
+  void column(Material m, const glm::dvec3& base, const std::vector<glm::dvec2>& profile, double height,
+              double width, int segments) {
     std::vector<glm::dvec2> scaled(profile);
     for (auto& p : scaled) p *= glm::dvec2(width, height);
     const glm::dvec3 plinth(0.36 * width, 0.15 * height, 0.36 * width);
@@ -218,7 +234,8 @@ class Builder {
     const int n = detail_.arch_steps;
     const double half = 0.5 * kSpacing, rise = kWallTop - kColumnTop;
     if (parts_[Stone].counting()) {
-      const std::size_t points = static_cast<std::size_t>(n) + 3;  // uniform samples + the two rectangle corners
+      const std::size_t points =
+          static_cast<std::size_t>(n) + 3;  // uniform samples + the two rectangle corners
       parts_[Stone].count(3 * 2 * points, 3 * 2 * (points - 1));
     } else {
       std::vector<double> angles;
@@ -227,7 +244,9 @@ class Builder {
       angles.push_back(corner);
       angles.push_back(M_PI - corner);
       std::sort(angles.begin(), angles.end());
-      const auto plane_point = [&](double x, double u, double v) { return glm::dvec3(x, kColumnTop + v, zc + u); };
+      const auto plane_point = [&](double x, double u, double v) {
+        return glm::dvec3(x, kColumnTop + v, zc + u);
+      };
       MeshBuilder& b = parts_[Stone];
       const double faces[2] = {side * kNave - kArcadeHalf, side * kNave + kArcadeHalf};
       for (double x : faces) {
@@ -275,7 +294,8 @@ class Builder {
       for (int i = 0; i <= n; ++i) {
         const double theta = kVaultOpen * i / n;
         path.emplace_back(side * kVaultA * std::cos(theta), kBeamTop + kVaultB * std::sin(theta), z);
-        normal.push_back(glm::normalize(glm::dvec3(side * std::cos(theta) / kVaultA, std::sin(theta) / kVaultB, 0.0)));
+        normal.push_back(
+            glm::normalize(glm::dvec3(side * std::cos(theta) / kVaultA, std::sin(theta) / kVaultB, 0.0)));
       }
     else
       path.resize(static_cast<std::size_t>(n) + 1);
@@ -314,8 +334,9 @@ std::size_t structure_triangles(double k, std::uint64_t seed) {
 
 std::vector<TriangleMesh> generate_atrium(std::int64_t triangles, std::uint64_t seed) {
   if (triangles < kAtriumMinTriangles || triangles > kAtriumMaxTriangles)
-    throw_data_error({}, "atrium: expected triangles between " + std::to_string(kAtriumMinTriangles) + " and " +
-                             std::to_string(kAtriumMaxTriangles) + ", found " + std::to_string(triangles));
+    throw_data_error({}, "atrium: expected triangles between " + std::to_string(kAtriumMinTriangles) +
+                             " and " + std::to_string(kAtriumMaxTriangles) + ", found " +
+                             std::to_string(triangles));
   const auto budget = static_cast<double>(triangles);
   // Largest density whose structure stays within 85 % of the budget
   // (bisection: the count never decreases with k).

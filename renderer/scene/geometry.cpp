@@ -1,10 +1,9 @@
 #include "scene/geometry.h"
 
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <string>
 #include <type_traits>
-
-#include <glm/geometric.hpp>
 
 #include "scene/atrium.h"
 #include "scene/mesh_import.h"
@@ -53,8 +52,8 @@ void validate_mesh(const TriangleMesh& mesh, const std::string& what) {
   for (std::size_t i = 0; i < mesh.indices.size(); ++i)
     if (mesh.indices[i] >= nv)
       throw_data_error({}, what + ": triangle " + std::to_string(i / 3) + " uses vertex " +
-                               std::to_string(mesh.indices[i]) + ", but there are only " + std::to_string(nv) +
-                               " vertices");
+                               std::to_string(mesh.indices[i]) + ", but there are only " +
+                               std::to_string(nv) + " vertices");
 }
 
 namespace {

@@ -1,7 +1,6 @@
 #include "scene/mesh_builder.h"
 
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 #include "scene/primitives.h"
@@ -46,7 +45,8 @@ void add_lathe(MeshBuilder& b, const glm::dvec3& base, const std::vector<glm::dv
   for (std::uint32_t r = 0; r < rings; ++r)
     for (std::uint32_t s = 0; s < n; ++s) {
       const double phi = 2.0 * M_PI * s / n;
-      const glm::dvec3 p = base + glm::dvec3(profile[r].x * std::cos(phi), profile[r].y, -profile[r].x * std::sin(phi));
+      const glm::dvec3 p =
+          base + glm::dvec3(profile[r].x * std::cos(phi), profile[r].y, -profile[r].x * std::sin(phi));
       const std::uint32_t i = b.vertex(p);
       if (r == 0 && s == 0) first = i;
     }

@@ -7,10 +7,9 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <vector>
-
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "scene/geometry.h"
 
@@ -26,7 +25,8 @@ class MeshBuilder {
 
   std::uint32_t vertex(const glm::dvec3& p);
   void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
-  void quad(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {  // a b c d counter-clockwise
+  void quad(std::uint32_t a, std::uint32_t b, std::uint32_t c,
+            std::uint32_t d) {  // a b c d counter-clockwise
     triangle(a, b, c);
     triangle(a, c, d);
   }

@@ -1,20 +1,20 @@
 #include "scene/mesh_import.h"
 
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/DefaultLogger.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/LogStream.hpp>
 #include <cmath>
 #include <fstream>
+#include <glm/mat4x4.hpp>
 #include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
 #include <tuple>
-
-#include <assimp/DefaultLogger.hpp>
-#include <assimp/Importer.hpp>
-#include <assimp/LogStream.hpp>
-#include <assimp/material.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-#include <glm/mat4x4.hpp>
 
 namespace pathcast::scene {
 
@@ -26,7 +26,8 @@ namespace {
 
 glm::dmat4 to_glm(const aiMatrix4x4& m) {
   // aiMatrix4x4 is row-major (a1..a4 is the first row); glm is column-major.
-  return glm::dmat4(m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3, m.a4, m.b4, m.c4, m.d4);
+  return glm::dmat4(m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3, m.a4, m.b4, m.c4,
+                    m.d4);
 }
 
 // The material's own colour, or nothing for assimp's stand-in material.
@@ -34,11 +35,13 @@ std::optional<glm::dvec3> material_color(const aiScene& scene, unsigned index) {
   if (index >= scene.mNumMaterials) return std::nullopt;
   const aiMaterial& material = *scene.mMaterials[index];
   aiString name;
-  if (material.Get(AI_MATKEY_NAME, name) == AI_SUCCESS && std::string(name.C_Str()) == AI_DEFAULT_MATERIAL_NAME)
+  if (material.Get(AI_MATKEY_NAME, name) == AI_SUCCESS &&
+      std::string(name.C_Str()) == AI_DEFAULT_MATERIAL_NAME)
     return std::nullopt;
   aiColor4D c;
   // glTF keeps its colour as the PBR base colour; the other formats as diffuse.
-  if (material.Get(AI_MATKEY_BASE_COLOR, c) != AI_SUCCESS && material.Get(AI_MATKEY_COLOR_DIFFUSE, c) != AI_SUCCESS)
+  if (material.Get(AI_MATKEY_BASE_COLOR, c) != AI_SUCCESS &&
+      material.Get(AI_MATKEY_COLOR_DIFFUSE, c) != AI_SUCCESS)
     return std::nullopt;
   const glm::dvec3 rgb(c.r, c.g, c.b);
   if (!std::isfinite(rgb.x) || !std::isfinite(rgb.y) || !std::isfinite(rgb.z)) return std::nullopt;
@@ -116,7 +119,8 @@ struct Collector {
       const glm::dvec4 w = to_world * glm::dvec4(p.x, p.y, p.z, 1.0);
       for (int k = 0; k < 3; ++k) {
         const float f = static_cast<float>(w[k]);
-        if (!std::isfinite(f)) fail(path, what + ": vertex " + std::to_string(v) + " is not finite after the node transform");
+        if (!std::isfinite(f))
+          fail(path, what + ": vertex " + std::to_string(v) + " is not finite after the node transform");
         part.positions.push_back(f);
       }
     }
@@ -127,8 +131,9 @@ struct Collector {
       std::uint32_t idx[3];
       for (int k = 0; k < 3; ++k) {
         if (face.mIndices[k] >= mesh.mNumVertices)
-          fail(path, what + ": face " + std::to_string(f) + " uses vertex " + std::to_string(face.mIndices[k]) +
-                         ", but there are only " + std::to_string(mesh.mNumVertices) + " vertices");
+          fail(path, what + ": face " + std::to_string(f) + " uses vertex " +
+                         std::to_string(face.mIndices[k]) + ", but there are only " +
+                         std::to_string(mesh.mNumVertices) + " vertices");
         idx[k] = static_cast<std::uint32_t>(base + face.mIndices[k]);
       }
       if (is_degenerate(part.vertex(idx[0]), part.vertex(idx[1]), part.vertex(idx[2]))) {
@@ -144,7 +149,8 @@ struct Collector {
     const glm::dmat4 to_world = parent * to_glm(node.mTransformation);
     for (unsigned i = 0; i < node.mNumMeshes; ++i) {
       const unsigned m = node.mMeshes[i];
-      if (m >= scene.mNumMeshes) fail(path, "a node refers to mesh " + std::to_string(m) + " that does not exist");
+      if (m >= scene.mNumMeshes)
+        fail(path, "a node refers to mesh " + std::to_string(m) + " that does not exist");
       add_mesh(*scene.mMeshes[m], to_world, m);
     }
     for (unsigned i = 0; i < node.mNumChildren; ++i) visit(*node.mChildren[i], to_world, depth + 1);
@@ -177,8 +183,9 @@ ImportedMesh import_mesh(const std::string& path) {
   std::erase_if(out.parts, [](const TriangleMesh& m) { return m.triangle_count() == 0; });
   if (out.parts.empty()) {
     if (collector.triangles_seen == 0) fail(path, "the file contains no triangles");
-    fail(path, collector.triangles_seen == 1 ? "its only triangle has zero area"
-                                             : "all " + std::to_string(collector.triangles_seen) + " triangles have zero area");
+    fail(path, collector.triangles_seen == 1
+                   ? "its only triangle has zero area"
+                   : "all " + std::to_string(collector.triangles_seen) + " triangles have zero area");
   }
   for (std::size_t i = 0; i < out.parts.size(); ++i)
     out.parts[i].name = out.parts.size() == 1 ? std::string() : "part " + std::to_string(i);

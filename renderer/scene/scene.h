@@ -4,13 +4,12 @@
 #pragma once
 
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 #include "base/error.h"
 
@@ -40,10 +39,10 @@ std::optional<Integrator> parse_integrator(std::string_view name);
 struct RenderSettings {
   int width = 1280;
   int height = 720;
-  int spp = 1;             // beauty samples per pixel
+  int spp = 1;  // beauty samples per pixel
   Integrator integrator = Integrator::Shaded;
-  int ao_samples = 4;      // sky-occlusion rays per beauty sample (shaded, ao)
-  double shutter = 0.0;    // seconds the shutter is open; 0 = a pinhole instant
+  int ao_samples = 4;    // sky-occlusion rays per beauty sample (shaded, ao)
+  double shutter = 0.0;  // seconds the shutter is open; 0 = a pinhole instant
 };
 
 // Object -> world: p_world = translate + R·(scale·p), R = Rz(z)·Ry(y)·Rx(x)
@@ -85,8 +84,8 @@ struct Object {
   // Linear RGB. Unset: a mesh file's own diffuse colour, the atrium's
   // palette, else kDefaultColor.
   std::optional<glm::dvec3> color;
-  std::string name;   // for messages and `pathcast info`; may be empty
-  SourceMark where;   // where the object is written; errors building it get this place
+  std::string name;  // for messages and `pathcast info`; may be empty
+  SourceMark where;  // where the object is written; errors building it get this place
 };
 
 struct SceneDescription {

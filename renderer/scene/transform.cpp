@@ -1,9 +1,8 @@
 #include "scene/transform.h"
 
 #include <cmath>
-#include <utility>
-
 #include <glm/matrix.hpp>
+#include <utility>
 
 namespace pathcast::scene {
 
@@ -46,7 +45,8 @@ void transform_mesh(TriangleMesh& mesh, const Transform& transform) {
     mesh.positions[3 * i + 2] = static_cast<float>(p.z);
   }
   if (glm::determinant(m) < 0.0)
-    for (std::size_t t = 0; t < mesh.triangle_count(); ++t) std::swap(mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]);
+    for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+      std::swap(mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]);
 }
 
 }  // namespace pathcast::scene

@@ -33,7 +33,8 @@ TEST(AtriumView, FlyingDownTheNaveShowsColumnsAndArches) {
   const EmbreeScene scene(g, {}, {});
   // Down the nave toward −z, then at the far end turned back (looking out of
   // the open end shows only sky).
-  const std::pair<double, double> frames[] = {{9, -1}, {5, -5}, {1, -9}, {-3, -13}, {-7, 3}};  // eye z, target z
+  const std::pair<double, double> frames[] = {
+      {9, -1}, {5, -5}, {1, -9}, {-3, -13}, {-7, 3}};  // eye z, target z
   for (const auto& [z, target] : frames) {
     const glm::dvec3 eye(0.3, 1.6, z);
     const path::Pose pose = testing::pose_at(eye, testing::look_at(eye, {0.0, 2.0, target}), 60.0);

@@ -1,8 +1,8 @@
 // A box face at a known depth, and the sky where nothing is hit (SPEC §6, §7).
-#include <cmath>
-
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
 
 #include "render/camera.h"
 #include "render_helpers.h"
@@ -52,26 +52,26 @@ TEST(SkyImage, MissesHaveZeroCoverageInfiniteDepthAndTheSkyGradient) {
   // Looking horizontally with a wide view: sky above, ground below the horizon.
   const path::Pose pose = testing::pose_at({0, 0, 0}, {1, 0, 0, 0}, 120.0);
   for (auto integrator : {scene::Integrator::Shaded, scene::Integrator::Depth, scene::Integrator::Normals})
-  for (int spp : {1, 2}) {
-    Film film;
-    render_frame(scene, pose, testing::settings(20, 30, integrator, spp), 3, film);
-    const PinholeCamera camera(pose, 20, 30);
-    for (int y = 0; y < 30; ++y)
-      for (int x = 0; x < 20; ++x) {
-        const std::size_t i = film.index(x, y);
-        EXPECT_EQ(film.rgba[4 * i + 3], 0.0f);
-        EXPECT_TRUE(std::isinf(film.depth[i]) && film.depth[i] > 0);
-        EXPECT_EQ(film.normal[3 * i + 1], 0.0f);
-        EXPECT_EQ(film.albedo[3 * i], 0.0f);
-        if (spp > 1) continue;  // jittered samples: the sky near, not at, the centre direction
-        const double dy = camera.world_direction(x + 0.5, y + 0.5).y;
-        float r, g, b;
-        sky_radiance(lighting, static_cast<float>(dy), r, g, b);
-        EXPECT_NEAR(film.rgba[4 * i], r, 1e-4) << x << "," << y;
-        EXPECT_NEAR(film.rgba[4 * i + 1], g, 1e-4) << x << "," << y;
-        EXPECT_NEAR(film.rgba[4 * i + 2], b, 1e-4) << x << "," << y;
-      }
-  }
+    for (int spp : {1, 2}) {
+      Film film;
+      render_frame(scene, pose, testing::settings(20, 30, integrator, spp), 3, film);
+      const PinholeCamera camera(pose, 20, 30);
+      for (int y = 0; y < 30; ++y)
+        for (int x = 0; x < 20; ++x) {
+          const std::size_t i = film.index(x, y);
+          EXPECT_EQ(film.rgba[4 * i + 3], 0.0f);
+          EXPECT_TRUE(std::isinf(film.depth[i]) && film.depth[i] > 0);
+          EXPECT_EQ(film.normal[3 * i + 1], 0.0f);
+          EXPECT_EQ(film.albedo[3 * i], 0.0f);
+          if (spp > 1) continue;  // jittered samples: the sky near, not at, the centre direction
+          const double dy = camera.world_direction(x + 0.5, y + 0.5).y;
+          float r, g, b;
+          sky_radiance(lighting, static_cast<float>(dy), r, g, b);
+          EXPECT_NEAR(film.rgba[4 * i], r, 1e-4) << x << "," << y;
+          EXPECT_NEAR(film.rgba[4 * i + 1], g, 1e-4) << x << "," << y;
+          EXPECT_NEAR(film.rgba[4 * i + 2], b, 1e-4) << x << "," << y;
+        }
+    }
   // Straight up is the zenith, on the horizon the horizon colour, far below the ground.
   float r, g, b;
   sky_radiance(lighting, 1.0f, r, g, b);
@@ -91,8 +91,8 @@ TEST(SkyImage, LookingStraightUpShowsTheZenith) {
   const EmbreeScene scene(scene::SceneGeometry{}, sky, {});
   const glm::dquat up = glm::angleAxis(M_PI / 2, glm::dvec3(1, 0, 0));  // camera −Z → world +Y
   Film film;
-  render_frame(scene, testing::pose_at({0, 0, 0}, up, 1.0), testing::settings(8, 8, scene::Integrator::Shaded), 0,
-               film);
+  render_frame(scene, testing::pose_at({0, 0, 0}, up, 1.0),
+               testing::settings(8, 8, scene::Integrator::Shaded), 0, film);
   for (std::size_t i = 0; i < film.pixel_count(); ++i) {
     EXPECT_NEAR(film.rgba[4 * i], sky.zenith.x, 1e-6);
     EXPECT_NEAR(film.rgba[4 * i + 2], sky.zenith.z, 1e-6);

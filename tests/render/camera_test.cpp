@@ -1,9 +1,9 @@
 #include "render/camera.h"
 
-#include <cmath>
-
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
 
 #include "render_helpers.h"
 

@@ -1,10 +1,10 @@
 // Every pixel is a pure function of (scene, pose, frame, pixel, sample):
 // bit-identical for any thread count, tile size or frame order (SPEC §6).
+#include <gtest/gtest.h>
+#include <oneapi/tbb/global_control.h>
+
 #include <cmath>
 #include <cstring>
-
-#include <oneapi/tbb/global_control.h>
-#include <gtest/gtest.h>
 
 #include "render_helpers.h"
 #include "scene/atrium.h"
@@ -75,7 +75,8 @@ TEST_P(Determinism, SameBitsForEveryInstructionSet) {
 INSTANTIATE_TEST_SUITE_P(Integrators, Determinism,
                          ::testing::Values(scene::Integrator::Shaded, scene::Integrator::Ao,
                                            scene::Integrator::Normals, scene::Integrator::Depth,
-                                           scene::Integrator::Albedo));
+                                           scene::Integrator::Albedo),
+                         [](const auto& info) { return std::string(scene::to_string(info.param)); });
 
 TEST(Determinism, SceneBuiltUnderOtherThreadCountsRendersTheSame) {
   Film a, b;

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <cmath>
-
 #include <glm/gtc/quaternion.hpp>
 
 #include "path/camera_path.h"

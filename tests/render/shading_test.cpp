@@ -2,10 +2,10 @@
 // the N sky rays that escapes adds exactly albedo·c/N, so a lit point is
 // albedo·(sun·I·cos θ + c·m/N) for a whole m, and a point in the shadow of a
 // box gets the sky term only.
-#include <cmath>
-
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
 
 #include "render/camera.h"
 #include "render_helpers.h"
@@ -32,8 +32,10 @@ ShadowScene shadow_setup() {
   s.sun.direction = {1, -1, 0};
   s.sun.color = {1, 1, 1};
   s.sun.intensity = 2.0;
-  s.geometry.meshes.push_back(testing::colored(scene::make_plane({{0, 0, 0}, {0, 1, 0}, 1000.0}), glm::dvec3(kAlbedo)));
-  s.geometry.meshes.push_back(testing::colored(scene::make_box({{-0.5, 1, -0.5}, {0.5, 2, 0.5}}), {0.9, 0.9, 0.9}));
+  s.geometry.meshes.push_back(
+      testing::colored(scene::make_plane({{0, 0, 0}, {0, 1, 0}, 1000.0}), glm::dvec3(kAlbedo)));
+  s.geometry.meshes.push_back(
+      testing::colored(scene::make_box({{-0.5, 1, -0.5}, {0.5, 2, 0.5}}), {0.9, 0.9, 0.9}));
   const glm::dquat down = glm::angleAxis(-M_PI / 2, glm::dvec3(1, 0, 0));  // camera −Z → world −Y, +Y → −Z
   s.pose = testing::pose_at({0, 10, 0}, down, 40.0);
   return s;
@@ -62,7 +64,7 @@ TEST(Shading, LitGroundMatchesTheClosedFormAndShadowIsDarker) {
       const glm::dvec3 p = ground_point(camera, x, y);
       const float value = film.rgba[4 * film.index(x, y)];
       if (std::abs(p.x) < 0.6 && std::abs(p.z) < 0.6) continue;  // the camera sees the box's top there
-      if (p.x > 0.7 && p.x < 2.3 && std::abs(p.z) < 0.4) {      // well inside the shadow: sky only
+      if (p.x > 0.7 && p.x < 2.3 && std::abs(p.z) < 0.4) {       // well inside the shadow: sky only
         ++shadowed;
         shadow_sum += value;
         const double rays = value / per_ray;

@@ -1,8 +1,8 @@
 // Analytic image checks (SPEC §9): an exact sphere against the pinhole formula of §2.
-#include <cmath>
-
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
 
 #include "render/camera.h"
 #include "render_helpers.h"
@@ -64,7 +64,8 @@ TEST(SphereImage, EveryPixelAgreesWithTheAnalyticRayUnderARotatedCamera) {
   const double radius = 1.3;
   const EmbreeScene scene(one_sphere(center, radius), {}, {});
   // Aim a little off the sphere so its image is off-centre.
-  const path::Pose pose = testing::pose_at(eye, testing::look_at(eye, center + glm::dvec3(0.6, -0.3, 0.0)), 40.0);
+  const path::Pose pose =
+      testing::pose_at(eye, testing::look_at(eye, center + glm::dvec3(0.6, -0.3, 0.0)), 40.0);
   Film film;
   render_frame(scene, pose, testing::settings(w, h, scene::Integrator::Normals), 0, film);
   const PinholeCamera camera(pose, w, h);

@@ -1,12 +1,12 @@
 // Frame times for the record, not an assertion (SPEC §9: benchmarks are
 // programs, never timed tests). Disabled by default; run with
 //   build/tests/render/render_tests --gtest_also_run_disabled_tests --gtest_filter='*FrameTimes*'
+#include <gtest/gtest.h>
+#include <oneapi/tbb/global_control.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-
-#include <oneapi/tbb/global_control.h>
-#include <gtest/gtest.h>
 
 #include "render_helpers.h"
 
@@ -35,7 +35,8 @@ TEST(Timing, DISABLED_FrameTimesAt720pForTheAtrium) {
     for (int f = 0; f < frames; ++f) {
       const auto start = std::chrono::steady_clock::now();
       render_frame(scene, pose, s, f, film);
-      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       best = std::min(best, ms);
       total += ms;
     }

@@ -1,9 +1,9 @@
 #include "scene/atrium.h"
 
-#include <cmath>
-
-#include <glm/common.hpp>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/common.hpp>
 
 #include "base/error.h"
 

@@ -1,10 +1,10 @@
 #include "scene/geometry.h"
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
-
 #include <glm/geometric.hpp>
-#include <gtest/gtest.h>
 
 namespace pathcast::scene {
 namespace {

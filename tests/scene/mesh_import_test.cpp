@@ -2,14 +2,14 @@
 // here, the Stanford bunny, node transforms, material colours and validation.
 #include "scene/mesh_import.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <glm/geometric.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/geometric.hpp>
-#include <gtest/gtest.h>
 
 #include "scene/geometry.h"
 
@@ -40,13 +40,15 @@ double total_area(const ImportedMesh& m) {
   double area = 0;
   for (const auto& p : m.parts)
     for (std::size_t t = 0; t < p.triangle_count(); ++t) {
-      const glm::dvec3 a = p.vertex(p.indices[3 * t]), b = p.vertex(p.indices[3 * t + 1]), c = p.vertex(p.indices[3 * t + 2]);
+      const glm::dvec3 a = p.vertex(p.indices[3 * t]), b = p.vertex(p.indices[3 * t + 1]),
+                       c = p.vertex(p.indices[3 * t + 2]);
       area += 0.5 * glm::length(glm::cross(b - a, c - a));
     }
   return area;
 }
 
-void expect_data_error(const std::string& path, const std::string& fragment, ExitCode code = ExitCode::DataError) {
+void expect_data_error(const std::string& path, const std::string& fragment,
+                       ExitCode code = ExitCode::DataError) {
   try {
     import_mesh(path);
     ADD_FAILURE() << "expected an error for " << path;
@@ -83,19 +85,21 @@ TEST(MeshImport, ObjWithMaterialAndAQuad) {
 }
 
 TEST(MeshImport, AsciiPly) {
-  const std::string path = write_file("tiny.ply",
-                                      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
-                                      "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
-                                      "end_header\n0 0 0\n3 0 0\n3 3 0\n0 3 0\n4 0 1 2 3\n");
+  const std::string path =
+      write_file("tiny.ply",
+                 "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                 "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                 "end_header\n0 0 0\n3 0 0\n3 3 0\n0 3 0\n4 0 1 2 3\n");
   const ImportedMesh m = import_mesh(path);
   EXPECT_EQ(triangles(m), 2u);
   EXPECT_NEAR(total_area(m), 9.0, 1e-6);
 }
 
 TEST(MeshImport, AsciiStl) {
-  const std::string path = write_file("tiny.stl",
-                                      "solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 4 0 0\n"
-                                      "  vertex 0 4 0\n endloop\nendfacet\nendsolid t\n");
+  const std::string path =
+      write_file("tiny.stl",
+                 "solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 4 0 0\n"
+                 "  vertex 0 4 0\n endloop\nendfacet\nendsolid t\n");
   const ImportedMesh m = import_mesh(path);
   EXPECT_EQ(triangles(m), 1u);
   EXPECT_NEAR(total_area(m), 8.0, 1e-6);
@@ -117,7 +121,8 @@ std::string gltf_json(const std::string& buffer_uri, std::size_t buffer_bytes) {
  "nodes": [{"translation": [5, 0, 0], "children": [1]}, {"scale": [2, 2, 2], "mesh": 0}],
  "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
  "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [0.1, 0.2, 0.3, 1.0]}}],
- "buffers": [{)" + uri + "\"byteLength\": " + std::to_string(buffer_bytes) + R"(}],
+ "buffers": [{)" +
+         uri + "\"byteLength\": " + std::to_string(buffer_bytes) + R"(}],
  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 6}],
  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
                {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}]})";
@@ -162,8 +167,8 @@ void expect_gltf_triangle(const ImportedMesh& m) {
 
 TEST(MeshImport, GltfWithEmbeddedBufferAndNodeTransforms) {
   const std::string buffer = triangle_buffer();
-  const std::string path =
-      write_file("tiny.gltf", gltf_json("data:application/octet-stream;base64," + base64(buffer), buffer.size()));
+  const std::string path = write_file(
+      "tiny.gltf", gltf_json("data:application/octet-stream;base64," + base64(buffer), buffer.size()));
   expect_gltf_triangle(import_mesh(path));
 }
 
@@ -172,8 +177,8 @@ TEST(MeshImport, BinaryGlb) {
   while (json.size() % 4) json += ' ';
   const std::string bin = triangle_buffer();  // 44 bytes, already a multiple of 4
   const auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
-  const std::string glb = "glTF" + u32(2) + u32(12 + 8 + json.size() + 8 + bin.size()) + u32(json.size()) + "JSON" +
-                          json + u32(bin.size()) + std::string("BIN\0", 4) + bin;
+  const std::string glb = "glTF" + u32(2) + u32(12 + 8 + json.size() + 8 + bin.size()) + u32(json.size()) +
+                          "JSON" + json + u32(bin.size()) + std::string("BIN\0", 4) + bin;
   expect_gltf_triangle(import_mesh(write_file("tiny.glb", glb)));
 }
 

@@ -1,9 +1,9 @@
 #include "scene/primitives.h"
 
-#include <cmath>
-
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
 
 #include "scene/transform.h"
 
@@ -11,7 +11,8 @@ namespace pathcast::scene {
 namespace {
 
 glm::dvec3 face_normal(const TriangleMesh& m, std::size_t t) {
-  const glm::dvec3 a = m.vertex(m.indices[3 * t]), b = m.vertex(m.indices[3 * t + 1]), c = m.vertex(m.indices[3 * t + 2]);
+  const glm::dvec3 a = m.vertex(m.indices[3 * t]), b = m.vertex(m.indices[3 * t + 1]),
+                   c = m.vertex(m.indices[3 * t + 2]);
   return glm::cross(b - a, c - a);
 }
 glm::dvec3 face_centre(const TriangleMesh& m, std::size_t t) {
@@ -61,7 +62,8 @@ TEST(Plane, SquareOfTheGivenSideFacingTheNormal) {
   for (std::size_t i = 0; i < 4; ++i) {
     mean += m.vertex(i) / 4.0;
     EXPECT_NEAR(m.vertex(i).z, 3.0, 1e-12);
-    EXPECT_NEAR(glm::length(m.vertex(i) - plane.point), 2.0 * std::sqrt(2.0), 1e-6);  // corners of a 4×4 square
+    EXPECT_NEAR(glm::length(m.vertex(i) - plane.point), 2.0 * std::sqrt(2.0),
+                1e-6);  // corners of a 4×4 square
   }
   EXPECT_NEAR(glm::length(mean - plane.point), 0.0, 1e-6);
 }
@@ -77,9 +79,9 @@ TEST(Plane, InvalidNormalOrSizeIsADataError) {
 TEST(Transform, EulerAnglesAreRzRyRxCounterClockwise) {
   const auto rotate = [](glm::dvec3 deg, glm::dvec3 v) { return rotation_from_euler_deg(deg) * v; };
   const auto near = [](glm::dvec3 a, glm::dvec3 b) { return glm::length(a - b) < 1e-12; };
-  EXPECT_TRUE(near(rotate({90, 0, 0}, {0, 1, 0}), {0, 0, 1}));   // about +X: y -> z
-  EXPECT_TRUE(near(rotate({0, 90, 0}, {0, 0, 1}), {1, 0, 0}));   // about +Y: z -> x
-  EXPECT_TRUE(near(rotate({0, 0, 90}, {1, 0, 0}), {0, 1, 0}));   // about +Z: x -> y
+  EXPECT_TRUE(near(rotate({90, 0, 0}, {0, 1, 0}), {0, 0, 1}));  // about +X: y -> z
+  EXPECT_TRUE(near(rotate({0, 90, 0}, {0, 0, 1}), {1, 0, 0}));  // about +Y: z -> x
+  EXPECT_TRUE(near(rotate({0, 0, 90}, {1, 0, 0}), {0, 1, 0}));  // about +Z: x -> y
   // Order: X first, then Y, then Z (R = Rz·Ry·Rx). x -(Rx 90)-> x -(Ry 90)-> -z -(Rz 90)-> -z.
   EXPECT_TRUE(near(rotate({90, 90, 90}, {1, 0, 0}), {0, 0, -1}));
   // y -(Rx 90)-> z -(Ry 90)-> x -(Rz 90)-> y.
