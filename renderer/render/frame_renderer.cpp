@@ -38,10 +38,15 @@ __attribute__((flatten, target("avx512f,avx512vl,avx512bw,avx512dq,avx2"))) void
 
 Kernel supported_kernel(Kernel wanted) {
 #if defined(PATHCAST_X86_KERNELS)
-  __builtin_cpu_init();
-  const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-                      __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
-  const bool avx2 = __builtin_cpu_supports("avx2");
+  static const bool avx512 = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+           __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
+  }();
+  static const bool avx2 = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2");
+  }();
   if ((wanted == Kernel::Auto || wanted == Kernel::Avx512) && avx512) return Kernel::Avx512;
   if (wanted != Kernel::Baseline && avx2) return Kernel::Avx2;
 #else
@@ -62,6 +67,21 @@ PartFunction part_function(Kernel kernel) {
       return &part_baseline;
   }
 }
+
+// Pins the SSE/AVX rounding and denormal state while a tile renders:
+// flush-to-zero and denormals-are-zero, round to nearest, whatever the
+// calling thread had set. Output does not depend on the caller's FP state,
+// and Embree runs at full speed (it recommends FTZ/DAZ).
+class FloatState {
+ public:
+#if defined(__SSE2__)
+  FloatState() : saved_(_mm_getcsr()) { _mm_setcsr((saved_ & ~0x6000u) | 0x8040u | 0x1f80u); }
+  ~FloatState() { _mm_setcsr(saved_); }
+
+ private:
+  unsigned saved_;
+#endif
+};
 
 void check(bool ok, const std::string& message) {
   if (!ok) throw Error(ExitCode::Internal, "render_frame: " + message);
@@ -113,6 +133,7 @@ void render_frame(const EmbreeScene& scene, const path::Pose& pose, const scene:
   const int tiles_x = (settings.width + tile - 1) / tile;
   const int tiles_y = (settings.height + tile - 1) / tile;
   tbb::parallel_for(0, tiles_x * tiles_y, [&](int t) {
+    const FloatState float_state;
     const int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
     const int x1 = std::min(x0 + tile, settings.width), y1 = std::min(y0 + tile, settings.height);
     // Large tiles are staged in parts; part edges are multiples of 4 from
