@@ -1,0 +1,148 @@
+// The tile loop body: 4×4-pixel blocks of a tile, staged and streamed to the
+// Film (internal to render/, included by frame_renderer.cpp only).
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include "render/shading.h"
+
+namespace pathcast::render::kernel {
+
+// Copies n floats to the Film with streaming (non-temporal) stores: a
+// frame's AOVs (44 bytes a pixel) are far larger than the caches, and
+// ordinary stores would first read every line back in. The widest aligned
+// stores go in the middle; the ends are narrower.
+struct StreamSse2 {
+  static void copy(float* dst, const float* src, std::size_t n) {
+#if defined(__SSE2__)
+    std::size_t i = 0;
+    for (; i < n && (reinterpret_cast<std::uintptr_t>(dst + i) & 15u) != 0; ++i) dst[i] = src[i];
+    for (; i + 4 <= n; i += 4) _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
+    for (; i < n; ++i) dst[i] = src[i];
+#else
+    std::memcpy(dst, src, n * sizeof(float));
+#endif
+  }
+  static void fence() {
+#if defined(__SSE2__)
+    _mm_sfence();  // streaming stores are weakly ordered: publish them before the tile is reported done
+#endif
+  }
+};
+
+#if defined(__x86_64__) && defined(__GNUC__)
+struct StreamAvx512 {
+  __attribute__((target("avx512f"))) static void copy(float* dst, const float* src, std::size_t n) {
+    std::size_t i = 0;
+    for (; i < n && (reinterpret_cast<std::uintptr_t>(dst + i) & 15u) != 0; ++i) dst[i] = src[i];
+    for (; i + 4 <= n && (reinterpret_cast<std::uintptr_t>(dst + i) & 63u) != 0; i += 4)
+      _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
+    for (; i + 16 <= n; i += 16) _mm512_stream_ps(dst + i, _mm512_loadu_ps(src + i));
+    for (; i + 4 <= n; i += 4) _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
+    for (; i < n; ++i) dst[i] = src[i];
+  }
+  static void fence() { _mm_sfence(); }
+};
+#endif
+
+// A tile's pixels are written here first, then copied to the Film row by row:
+// a 4×4 block touches 16 rows of 4 Film buffers, which in a large image are
+// all different cache lines; a staged row is one long sequential write.
+constexpr int kStage = 32;  // pixels per side; a multiple of the 4-pixel block
+struct Stage {
+  alignas(64) float rgba[4 * kStage * kStage];
+  alignas(64) float depth[kStage * kStage];
+  alignas(64) float normal[3 * kStage * kStage];
+  alignas(64) float albedo[3 * kStage * kStage];
+};
+
+// Stage index of lane j of the block staged at (sx, sy). A block always fits
+// in the stage (sx, sy are multiples of 4 below kStage), so all 16 lanes are
+// written with fixed-size loops; lanes outside the image are never copied out.
+inline int stage_index(int sx, int sy, int j) { return (sy + (j >> 2)) * kStage + sx + (j & 3); }
+
+// One 4×4 block whose top-left pixel is (bx, by), staged at (sx, sy); lanes
+// outside [x_end, y_end) are inactive.
+inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y_end, Stage& stage, int sx,
+                         int sy) {
+  static_assert(kStage % 4 == 0, "blocks must tile the stage");
+  Mask inside;
+  Points centre;
+  for (int j = 0; j < kLanes; ++j) {
+    const int x = lane_x(bx, j), y = lane_y(by, j);
+    inside.lane[j] = (x < x_end) & (y < y_end) ? -1 : 0;
+    centre.sx[j] = static_cast<float>(x) + 0.5f;
+    centre.sy[j] = static_cast<float>(y) + 0.5f;
+  }
+  const bool origins = casts_secondary_rays(c.integrator);
+  Surface surface;
+  Beauty beauty;
+  // The pixel-centre ray gives Z, N and albedo (SPEC §7); with spp = 1 it is
+  // also the one beauty sample, otherwise it is cast in addition.
+  packet::trace_primary(c.scene, c.camera, c.albedo, c.miss_entry, c.extent, inside, centre,
+                        origins && c.spp == 1, surface);
+  for (int j = 0; j < kLanes; ++j) {
+    const int i = stage_index(sx, sy, j);
+    stage.depth[i] = surface.depth[j];
+    stage.normal[3 * i] = surface.nx[j], stage.normal[3 * i + 1] = surface.ny[j],
+                     stage.normal[3 * i + 2] = surface.nz[j];
+    stage.albedo[3 * i] = surface.ar[j], stage.albedo[3 * i + 1] = surface.ag[j],
+                     stage.albedo[3 * i + 2] = surface.ab[j];
+  }
+  if (c.spp == 1) {
+    shade_sample(c, surface, bx, by, 0, beauty);
+  } else {
+    alignas(64) std::uint32_t shift_x[kLanes], shift_y[kLanes];
+    for (int j = 0; j < kLanes; ++j) {
+      shift_x[j] = random_bits(c.frame, lane_x(bx, j), lane_y(by, j), 0, kPixelX);
+      shift_y[j] = random_bits(c.frame, lane_x(bx, j), lane_y(by, j), 0, kPixelY);
+    }
+    for (int sample = 0; sample < c.spp; ++sample) {
+      // Sample `sample` of the pixel's digitally shifted (0,2)-sequence.
+      const std::uint32_t ux = van_der_corput(static_cast<std::uint32_t>(sample));
+      const std::uint32_t uy = sobol2(static_cast<std::uint32_t>(sample));
+      Points points;
+      for (int j = 0; j < kLanes; ++j) {
+        points.sx[j] = static_cast<float>(lane_x(bx, j)) + unit_float(ux ^ shift_x[j]);
+        points.sy[j] = static_cast<float>(lane_y(by, j)) + unit_float(uy ^ shift_y[j]);
+      }
+      packet::trace_primary(c.scene, c.camera, c.albedo, c.miss_entry, c.extent, inside, points, origins,
+                            surface);
+      shade_sample(c, surface, bx, by, sample, beauty);
+    }
+  }
+  const float inv = 1.0f / static_cast<float>(c.spp);
+  for (int j = 0; j < kLanes; ++j) {
+    float* p = &stage.rgba[4 * stage_index(sx, sy, j)];
+    p[0] = beauty.r[j] * inv, p[1] = beauty.g[j] * inv, p[2] = beauty.b[j] * inv, p[3] = beauty.hits[j] * inv;
+  }
+}
+
+// Renders the pixels [x0, x1) × [y0, y1) of a tile, at most kStage on a side,
+// whose blocks start at (x0, y0); blocks are clipped to the tile's end (tx1, ty1).
+template <typename Stream>
+inline void render_part(const FrameContext& c, int x0, int y0, int x1, int y1, int tx1, int ty1) {
+  Stage stage;
+  for (int by = y0; by < y1; by += 4)
+    for (int bx = x0; bx < x1; bx += 4) render_block(c, bx, by, tx1, ty1, stage, bx - x0, by - y0);
+  Film& film = *c.film;
+  const auto w = static_cast<std::size_t>(x1 - x0);
+  for (int y = y0; y < y1; ++y) {
+    const std::size_t i = film.index(x0, y), s = static_cast<std::size_t>(y - y0) * kStage;
+    Stream::copy(&film.rgba[4 * i], &stage.rgba[4 * s], 4 * w);
+    Stream::copy(&film.depth[i], &stage.depth[s], w);
+    Stream::copy(&film.normal[3 * i], &stage.normal[3 * s], 3 * w);
+    Stream::copy(&film.albedo[3 * i], &stage.albedo[3 * s], 3 * w);
+  }
+  Stream::fence();
+}
+
+}  // namespace pathcast::render::kernel
