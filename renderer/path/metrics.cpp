@@ -1,0 +1,142 @@
+#include "path/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+
+namespace pathcast::path {
+namespace {
+
+// One kinematic channel: a vector x(t) with its first two derivatives —
+// (v, a, j) for position, (ω, α, dα/dt) for orientation.
+struct Channel {
+  glm::dvec3 x{0.0}, d1{0.0}, d2{0.0};
+};
+using Select = Channel (*)(const Motion&);
+
+Channel linear(const Motion& m) { return {m.velocity, m.acceleration, m.jerk}; }
+Channel angular(const Motion& m) { return {m.omega, m.alpha, m.angular_jerk}; }
+
+// Segment i's motion at t in [key_time(i), key_time(i+1)]: at its ends the
+// one-sided limit from inside the segment.
+Motion segment_motion(const CameraPath& path, int segment, double t) {
+  return path.motion_at(t, t >= path.key_time(segment + 1) ? Side::Left : Side::Right);
+}
+
+// s = |x|, s' = x·x'/s, s'' = (|x'|² + x·x'' − s'²)/s. Where s = 0 exactly
+// (a hold) the speed and its derivatives are taken as 0.
+SpeedDerivatives speed_derivatives(const Channel& c) {
+  SpeedDerivatives d;
+  d.speed = glm::length(c.x);
+  if (!(d.speed > 0.0)) return {};
+  d.d1 = glm::dot(c.x, c.d1) / d.speed;
+  d.d2 = (glm::dot(c.d1, c.d1) + glm::dot(c.x, c.d2) - d.d1 * d.d1) / d.speed;
+  return d;
+}
+
+struct ChannelStats {
+  std::vector<double> jumps;    // |x(t⁺) − x(t⁻)| per interior key
+  double max_jump_d1 = 0.0;     // max |x'(t⁺) − x'(t⁻)|
+  double rms_d1 = 0.0, rms_d2 = 0.0;
+  double integral_speed = 0.0;  // ∫|x| dt
+  double peak = 0.0, ldlj = 0.0, sparc = 0.0;
+};
+
+// One-sided limits at the interior keys (SPEC §5): on a loop key 0's left
+// limit is the end of the closing segment.
+struct KeyLimits {
+  Motion left, right;
+};
+std::vector<KeyLimits> interior_limits(const CameraPath& path) {
+  std::vector<KeyLimits> limits;
+  if (path.is_loop())
+    limits.push_back({path.motion_at(path.end_time(), Side::Left), path.motion_at(path.start_time(), Side::Right)});
+  for (int i = 1; i < path.segment_count(); ++i) {
+    const double t = path.key_time(i);
+    limits.push_back({path.motion_at(t, Side::Left), path.motion_at(t, Side::Right)});
+  }
+  return limits;
+}
+
+ChannelStats channel_stats(const CameraPath& path, Select select, const MetricsOptions& options) {
+  ChannelStats out;
+  for (const auto& key : interior_limits(path)) {
+    const Channel l = select(key.left), r = select(key.right);
+    out.jumps.push_back(glm::length(r.x - l.x));
+    out.max_jump_d1 = std::max(out.max_jump_d1, glm::length(r.d1 - l.d1));
+  }
+
+  const GaussLegendre rule(options.quadrature.gauss_points);
+  double sum_d1 = 0.0, sum_d2 = 0.0, sum_s2 = 0.0;
+  for (int i = 0; i < path.segment_count(); ++i) {
+    rule.for_each_node(path.key_time(i), path.key_time(i + 1), options.quadrature.subdivisions,
+                       [&](double t, double w) {
+                         const Channel c = select(segment_motion(path, i, t));
+                         const SpeedDerivatives s = speed_derivatives(c);
+                         sum_d1 += w * glm::dot(c.d1, c.d1);
+                         sum_d2 += w * glm::dot(c.d2, c.d2);
+                         sum_s2 += w * s.d2 * s.d2;
+                         out.integral_speed += w * s.speed;
+                       });
+  }
+  const double duration = path.end_time() - path.start_time();
+  out.rms_d1 = std::sqrt(sum_d1 / duration);
+  out.rms_d2 = std::sqrt(sum_d2 / duration);
+
+  SpeedProfile profile;
+  for (int i = 0; i <= path.segment_count(); ++i) profile.breaks.push_back(path.key_time(i));
+  profile.eval = [&path, select](int piece, double t) {
+    return speed_derivatives(select(segment_motion(path, piece, t)));
+  };
+  out.peak = profile_peak(profile);
+  out.ldlj = ldlj(duration, out.peak, sum_s2);
+  const SampledProfile sampled = sample_profile(profile, options.sparc_min_rate_hz);
+  out.sparc = sparc(sampled.samples, sampled.rate_hz, options.sparc);
+  return out;
+}
+
+double max_of(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+
+}  // namespace
+
+std::vector<double> interior_key_times(const CameraPath& path) {
+  std::vector<double> times;
+  if (path.is_loop()) times.push_back(path.start_time());
+  for (int i = 1; i < path.segment_count(); ++i) times.push_back(path.key_time(i));
+  return times;
+}
+
+OrientationMetrics orientation_metrics(const CameraPath& path, const MetricsOptions& options) {
+  const ChannelStats s = channel_stats(path, angular, options);
+  OrientationMetrics m;
+  m.method = path.orientation_method();
+  m.max_omega_jump = max_of(s.jumps);
+  m.max_alpha_jump = s.max_jump_d1;
+  m.rms_angular_accel = s.rms_d1;
+  m.rms_angular_jerk = s.rms_d2;
+  m.ldlj_angular = s.ldlj;
+  m.sparc_angular = s.sparc;
+  m.total_rotation_deg = s.integral_speed * 180.0 / std::numbers::pi;
+  m.peak_angular_speed = s.peak;
+  m.omega_jumps = s.jumps;
+  return m;
+}
+
+PositionMetrics position_metrics(const CameraPath& path, const MetricsOptions& options) {
+  const ChannelStats s = channel_stats(path, linear, options);
+  PositionMetrics m;
+  m.method = path.position_method();
+  m.max_velocity_jump = max_of(s.jumps);
+  m.max_accel_jump = s.max_jump_d1;
+  m.rms_jerk = s.rms_d2;
+  m.ldlj_linear = s.ldlj;
+  m.sparc_linear = s.sparc;
+  m.length = s.integral_speed;
+  m.peak_speed = s.peak;
+  m.velocity_jumps = s.jumps;
+  return m;
+}
+
+}  // namespace pathcast::path
