@@ -7,7 +7,7 @@
 //   jump lists run in key order (on a loop key 0 first).
 // - Integrals (RMS values, path length, total rotation, ∫s''² of LDLJ) are
 //   taken segment by segment with composite Gauss–Legendre
-//   (MetricsOptions::quadrature: 4 × 12 points per segment by default), so
+//   (MetricsOptions::quadrature: 8 × 16 points per segment by default), so
 //   no node ever sits on a key where a derivative jumps.
 // - LDLJ of the speed profile s = |v| (or |ω|): inside a segment
 //   s' = v·a/s and s'' = (|a|² + v·j − s'²)/s, from motion_at's velocity,

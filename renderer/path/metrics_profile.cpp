@@ -74,7 +74,9 @@ double integral_of_squared_d2(const SpeedProfile& profile, const ProfileQuadratu
 double ldlj(double duration, double peak, double integral_d2_squared) {
   if (!(peak > 0.0) || !(duration > 0.0)) return std::numeric_limits<double>::quiet_NaN();
   const double dimensionless = duration * duration * duration / (peak * peak) * integral_d2_squared;
-  if (dimensionless == 0.0) return std::numeric_limits<double>::infinity();
+  // Rounding noise in s'' of a jerk-free profile gives ~1e-30; a real
+  // profile scores far above 1e-20 (a minimum-jerk bell: 204.8).
+  if (std::abs(dimensionless) < kJerkFreeDimensionlessJerk) return std::numeric_limits<double>::infinity();
   return -std::log(std::abs(dimensionless));
 }
 

@@ -40,8 +40,8 @@ struct SpeedProfile {
 // How the integrals are discretised: every piece is split into `subdivisions`
 // equal parts, each integrated with a `gauss_points`-point rule.
 struct ProfileQuadrature {
-  int gauss_points = 12;
-  int subdivisions = 4;
+  int gauss_points = 16;
+  int subdivisions = 8;
 };
 
 // max s(t) over the profile including the one-sided limits at the breaks:
@@ -52,8 +52,10 @@ double profile_peak(const SpeedProfile& profile);
 double integral_of_squared_d2(const SpeedProfile& profile, const ProfileQuadrature& quadrature = {});
 
 // LDLJ = −ln|(T³/s_peak²)·∫ s''² dt| with T the profile's duration.
-// +inf when ∫ s''² = 0 (e.g. constant speed in every piece); NaN when the
-// profile is identically zero (no motion at all: smoothness is undefined).
+// +inf when the dimensionless jerk is below kJerkFreeDimensionlessJerk, i.e.
+// zero up to rounding (constant speed in every piece); NaN when the profile
+// is identically zero (no motion at all: smoothness is undefined).
+inline constexpr double kJerkFreeDimensionlessJerk = 1e-20;
 double ldlj(double duration, double peak, double integral_d2_squared);
 double ldlj(const SpeedProfile& profile, const ProfileQuadrature& quadrature = {});
 

@@ -110,6 +110,8 @@ TEST(Ldlj, LimitsAreInfiniteOrUndefined) {
   // A step between pieces is not integrated (the jump metrics report it):
   // constant speed inside each piece has zero jerk, LDLJ = +inf.
   EXPECT_EQ(ldlj(constant), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(ldlj(1.0, 1.0, 1e-25), std::numeric_limits<double>::infinity());  // rounding noise
+  EXPECT_NEAR(ldlj(1.0, 1.0, 1e-15), 15.0 * std::log(10.0), 1e-9);
   EXPECT_DOUBLE_EQ(profile_peak(constant), 2.0);
   SpeedProfile still{{0.0, 1.0}, [](int, double) { return SpeedDerivatives{}; }};
   EXPECT_TRUE(std::isnan(ldlj(still)));
