@@ -50,7 +50,8 @@ nlohmann::ordered_json to_json(const MetricsReport& report) {
   j["duration"] = number(report.duration);
   j["keys"] = report.keys;
   Json orientation = Json::object(), position = Json::object();
-  for (const auto& m : report.orientation) orientation[std::string(path::to_string(m.method))] = orientation_entry(m);
+  for (const auto& m : report.orientation)
+    orientation[std::string(path::to_string(m.method))] = orientation_entry(m);
   for (const auto& m : report.position) position[std::string(path::to_string(m.method))] = position_entry(m);
   j["orientation"] = std::move(orientation);
   j["position"] = std::move(position);

@@ -10,18 +10,17 @@
 // path/metrics.h) has no JSON number and is written as null.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "path/metrics.h"
 
 namespace pathcast::io {
 
 struct MetricsReport {
-  std::string path;        // the path file as named on the command line
-  double duration = 0.0;   // end_time − start_time, seconds
+  std::string path;       // the path file as named on the command line
+  double duration = 0.0;  // end_time − start_time, seconds
   int keys = 0;
   std::vector<path::OrientationMetrics> orientation;  // one per requested method, in order
   std::vector<path::PositionMetrics> position;

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
-
 #include <glm/geometric.hpp>
+#include <numbers>
 
 namespace pathcast::path {
 namespace {
@@ -37,8 +36,8 @@ SpeedDerivatives speed_derivatives(const Channel& c) {
 }
 
 struct ChannelStats {
-  std::vector<double> jumps;    // |x(t⁺) − x(t⁻)| per interior key
-  double max_jump_d1 = 0.0;     // max |x'(t⁺) − x'(t⁻)|
+  std::vector<double> jumps;  // |x(t⁺) − x(t⁻)| per interior key
+  double max_jump_d1 = 0.0;   // max |x'(t⁺) − x'(t⁻)|
   double rms_d1 = 0.0, rms_d2 = 0.0;
   double integral_speed = 0.0;  // ∫|x| dt
   double peak = 0.0, ldlj = 0.0, sparc = 0.0;
@@ -52,7 +51,8 @@ struct KeyLimits {
 std::vector<KeyLimits> interior_limits(const CameraPath& path) {
   std::vector<KeyLimits> limits;
   if (path.is_loop())
-    limits.push_back({path.motion_at(path.end_time(), Side::Left), path.motion_at(path.start_time(), Side::Right)});
+    limits.push_back(
+        {path.motion_at(path.end_time(), Side::Left), path.motion_at(path.start_time(), Side::Right)});
   for (int i = 1; i < path.segment_count(); ++i) {
     const double t = path.key_time(i);
     limits.push_back({path.motion_at(t, Side::Left), path.motion_at(t, Side::Right)});
@@ -97,7 +97,9 @@ ChannelStats channel_stats(const CameraPath& path, Select select, const MetricsO
   return out;
 }
 
-double max_of(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+double max_of(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+}
 
 }  // namespace
 

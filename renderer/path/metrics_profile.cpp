@@ -92,8 +92,8 @@ SampledProfile sample_profile(const SpeedProfile& profile, double min_rate_hz) {
   out.samples.reserve(static_cast<std::size_t>(intervals) + 1);
   for (long k = 0; k <= intervals; ++k) {
     // Integer index over the count, so the last sample lands on end() exactly.
-    const double t = k == intervals ? profile.end()
-                                    : profile.start() + duration * static_cast<double>(k) / intervals;
+    const double t =
+        k == intervals ? profile.end() : profile.start() + duration * static_cast<double>(k) / intervals;
     out.samples.push_back(profile.eval(profile.piece_at(t), t).speed);
   }
   return out;

@@ -1,12 +1,13 @@
 // Gauss–Legendre quadrature, speed-profile peak, LDLJ and sampling (SPEC §5),
 // against closed forms.
+#include "path/metrics_profile.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <vector>
 
-#include "path/metrics_profile.h"
 #include "path/metrics_quadrature.h"
 
 using namespace pathcast::path;
@@ -60,9 +61,10 @@ TEST(GaussLegendre, ExactUpToDegreeTwoNMinusOne) {
     }
     // Degree 2n is the first miss, by exactly the squared norm of the monic
     // Legendre polynomial: 2^(2n+1) (n!)^4 / ((2n+1) ((2n)!)^2).
-    const double miss = 2.0 / (2 * n + 1) - rule.integrate(-1.0, 1.0, [&](double t) { return std::pow(t, 2 * n); });
-    const double norm = std::exp((2 * n + 1) * std::log(2.0) + 4 * std::lgamma(n + 1.0) - std::log(2 * n + 1.0) -
-                                 2 * std::lgamma(2 * n + 1.0));
+    const double miss =
+        2.0 / (2 * n + 1) - rule.integrate(-1.0, 1.0, [&](double t) { return std::pow(t, 2 * n); });
+    const double norm = std::exp((2 * n + 1) * std::log(2.0) + 4 * std::lgamma(n + 1.0) -
+                                 std::log(2 * n + 1.0) - 2 * std::lgamma(2 * n + 1.0));
     EXPECT_NEAR(miss, norm, 1e-6 * norm + 1e-15) << n;  // plus rounding of the sum
   }
 }
@@ -72,7 +74,9 @@ TEST(GaussLegendre, CompositeRuleConverges) {
   const double want = std::exp(1.0) - 1.0;
   double previous = 1.0;
   for (int pieces : {1, 2, 4, 8}) {
-    const double error = std::abs(rule.integrate(0.0, 1.0, [](double t) { return std::exp(t); }, pieces) - want);
+    const double error = std::abs(rule.integrate(
+                                      0.0, 1.0, [](double t) { return std::exp(t); }, pieces) -
+                                  want);
     EXPECT_LT(error, previous / 32.0) << pieces;  // O(h^6) for 3 points: ×64 per halving
     previous = error;
   }

@@ -1,17 +1,17 @@
 // Smoothness metrics of SPEC §5 on real CameraPaths, against closed forms
 // and the continuity properties each method promises in SPEC §4.
+#include "path/metrics.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <limits>
 #include <numbers>
 #include <vector>
 
-#include <glm/geometric.hpp>
-#include <glm/gtc/quaternion.hpp>
-
 #include "path/camera_path.h"
-#include "path/metrics.h"
 
 using namespace pathcast::path;
 
@@ -45,7 +45,8 @@ PathSpec uneven_spec() {
 PathSpec single_axis_spec(const std::vector<double>& times, const std::vector<double>& angles_deg) {
   PathSpec s;
   for (std::size_t i = 0; i < times.size(); ++i)
-    s.keys.push_back(key(times[i], {double(i), 0.5 * double(i % 2), -2.0 * double(i)}, about({0, 1, 0}, angles_deg[i])));
+    s.keys.push_back(
+        key(times[i], {double(i), 0.5 * double(i % 2), -2.0 * double(i)}, about({0, 1, 0}, angles_deg[i])));
   return s;
 }
 
@@ -61,7 +62,8 @@ TEST(Metrics, InteriorKeysOfAnOpenPath) {
 TEST(Metrics, OnlyTimeAwareSquadKeepsAngularVelocityContinuous) {
   const PathSpec spec = uneven_spec();
   const auto squad = orientation_metrics(CameraPath(spec, OrientationMethod::Squad, PositionMethod::Bezier));
-  const auto uniform = orientation_metrics(CameraPath(spec, OrientationMethod::SquadUniform, PositionMethod::Bezier));
+  const auto uniform =
+      orientation_metrics(CameraPath(spec, OrientationMethod::SquadUniform, PositionMethod::Bezier));
   const auto slerp = orientation_metrics(CameraPath(spec, OrientationMethod::Slerp, PositionMethod::Bezier));
   ASSERT_GT(squad.peak_angular_speed, 0.1);
   EXPECT_LE(squad.max_omega_jump, 1e-6 * squad.peak_angular_speed);
@@ -130,7 +132,8 @@ TEST(Metrics, ConstantAxisConstantRateHasNoAngularAcceleration) {
   const glm::dvec3 axis = glm::normalize(glm::dvec3(1, 2, 3));
   const double rate_deg = 30.0;
   PathSpec spec;
-  for (double t : {0.0, 0.7, 2.5, 3.0, 5.0}) spec.keys.push_back(key(t, {t, 0, 0}, about(axis, rate_deg * t)));
+  for (double t : {0.0, 0.7, 2.5, 3.0, 5.0})
+    spec.keys.push_back(key(t, {t, 0, 0}, about(axis, rate_deg * t)));
   for (auto method : {OrientationMethod::Squad, OrientationMethod::Slerp}) {
     const auto m = orientation_metrics(CameraPath(spec, method, PositionMethod::Bezier));
     EXPECT_NEAR(m.rms_angular_accel, 0.0, 1e-9);
@@ -140,7 +143,8 @@ TEST(Metrics, ConstantAxisConstantRateHasNoAngularAcceleration) {
     EXPECT_NEAR(m.total_rotation_deg, rate_deg * 5.0, 1e-9);
   }
   // squad-uniform ignores the spacing and does accelerate.
-  const auto u = orientation_metrics(CameraPath(spec, OrientationMethod::SquadUniform, PositionMethod::Bezier));
+  const auto u =
+      orientation_metrics(CameraPath(spec, OrientationMethod::SquadUniform, PositionMethod::Bezier));
   EXPECT_GT(u.rms_angular_accel, 1e-3);
 }
 

@@ -1,6 +1,8 @@
 // FFT and SPARC (SPEC §5). Reference values come from an independent direct
 // DFT of the published algorithm (Balasubramanian et al. 2015), not from
 // this implementation; the Gaussian example is the one in the authors' code.
+#include "path/spectral.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,8 +11,6 @@
 #include <random>
 #include <stdexcept>
 #include <vector>
-
-#include "path/spectral.h"
 
 using namespace pathcast::path;
 using cd = std::complex<double>;
@@ -27,8 +27,7 @@ std::vector<cd> direct_dft(const std::vector<cd>& x) {
 }
 
 // Minimum-jerk bell: speed of x = 10τ³ − 15τ⁴ + 6τ⁵ over T seconds (unit distance).
-std::vector<double> minimum_jerk(double duration, double rate, double amplitude = 1.0,
-                                 double wobble = 0.0) {
+std::vector<double> minimum_jerk(double duration, double rate, double amplitude = 1.0, double wobble = 0.0) {
   const int n = static_cast<int>(std::lround(duration * rate));
   std::vector<double> s;
   for (int k = 0; k <= n; ++k) {
@@ -49,7 +48,8 @@ TEST(Fft, MatchesDirectDft) {
     for (auto& v : x) v = {u(rng), u(rng)};
     const auto want = direct_dft(x);
     fft_radix2(x);
-    for (std::size_t k = 0; k < n; ++k) EXPECT_NEAR(std::abs(x[k] - want[k]), 0.0, 1e-11 * n) << n << " " << k;
+    for (std::size_t k = 0; k < n; ++k)
+      EXPECT_NEAR(std::abs(x[k] - want[k]), 0.0, 1e-11 * n) << n << " " << k;
   }
 }
 
