@@ -27,8 +27,11 @@ void fft_radix2(std::vector<std::complex<double>>& data) {
     for (std::size_t k = 0; k < half; ++k) twiddle[k] = std::polar(1.0, angle * static_cast<double>(k));
     for (std::size_t start = 0; start < n; start += len) {
       for (std::size_t k = 0; k < half; ++k) {
-        const std::complex<double> u = data[start + k];
-        const std::complex<double> v = data[start + k + half] * twiddle[k];
+        // The product written out: std::complex's operator* goes through
+        // __muldc3 (NaN/inf recovery) without -ffast-math, ~5× slower.
+        const std::complex<double> u = data[start + k], a = data[start + k + half], w = twiddle[k];
+        const std::complex<double> v(a.real() * w.real() - a.imag() * w.imag(),
+                                     a.real() * w.imag() + a.imag() * w.real());
         data[start + k] = u + v;
         data[start + k + half] = u - v;
       }
