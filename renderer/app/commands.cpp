@@ -4,6 +4,7 @@ namespace pathcast::app {
 
 void register_commands(CLI::App& cli, std::vector<Command>& out) {
   out.push_back(add_sample_command(cli));
+  out.push_back(add_metrics_command(cli));
 }
 
 }  // namespace pathcast::app
