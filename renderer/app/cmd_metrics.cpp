@@ -188,7 +188,7 @@ int run_metrics(const MetricsOptions& options) {
   if (p_methods.empty()) p_methods.push_back(spec.position);
   for (auto p : p_methods)
     if (spec.loop && p == path::PositionMethod::Lagrange)
-      throw Error(ExitCode::Usage, "--position: lagrange is not available on a loop (SPEC §4)");
+      throw Error(ExitCode::Usage, "--position: lagrange is not available on a loop");
 
   const path::CameraPath file_path(spec);
   io::MetricsReport report;
@@ -214,13 +214,14 @@ int run_metrics(const MetricsOptions& options) {
 
 Command add_metrics_command(CLI::App& cli) {
   auto options = std::make_shared<MetricsOptions>();
-  CLI::App* sub = cli.add_subcommand("metrics", "Smoothness metrics of a camera path, per method (SPEC §5)");
+  CLI::App* sub =
+      cli.add_subcommand("metrics", "Smoothness metrics of a camera path, per interpolation method");
   sub->add_option("PATH", options->path, "camera path file (YAML)")->required();
   sub->add_option("--orientation", options->orientation,
                   "orientation methods to measure, comma-separated (default: the file's)");
   sub->add_option("--position", options->position,
                   "position methods to measure, comma-separated (default: the file's)");
-  sub->add_flag("--json", options->json, "print the SPEC §5 JSON document instead of a table");
+  sub->add_flag("--json", options->json, "print the metrics as one JSON document instead of a table");
   return {sub, [options] { return run_metrics(*options); }};
 }
 
