@@ -1,0 +1,37 @@
+// Plot files: every plot is written as STEM.svg and STEM.png. Both are
+// encoded in memory first, then written with checked writes; a failure is an
+// Error(CantCreate) naming the file (SPEC §7, §8).
+#pragma once
+
+#include <filesystem>
+#include <span>
+#include <string>
+
+#include "io/plot_layout.h"
+#include "io/plot_motion.h"
+
+namespace pathcast::io {
+
+struct PlotFiles {
+  std::filesystem::path svg, png;
+};
+
+// Sizes that suit each kind of plot (fonts are the PlotStyle defaults).
+PlotStyle time_plot_style();     // 1000 × 560
+PlotStyle topdown_plot_style();  // 820 × 820
+
+PlotFiles write_plot(const Plot& plot, const PlotStyle& style, const std::filesystem::path& out_stem);
+
+PlotFiles write_angular_speed_plot(std::span<const NamedPath> paths, const std::filesystem::path& out_stem,
+                                   const PlotStyle& style = time_plot_style());
+PlotFiles write_angular_accel_plot(std::span<const NamedPath> paths, const std::filesystem::path& out_stem,
+                                   const PlotStyle& style = time_plot_style());
+PlotFiles write_topdown_plot(std::span<const NamedPath> paths, const std::filesystem::path& out_stem,
+                             const PlotStyle& style = topdown_plot_style());
+
+// Writes bytes to `file`, creating missing parent directories; every call
+// is checked, and a partly written file is removed before throwing.
+// (Local until io/atomic_file lands; then plots switch to its atomic write.)
+void write_file_checked(const std::filesystem::path& file, std::span<const unsigned char> bytes);
+
+}  // namespace pathcast::io
