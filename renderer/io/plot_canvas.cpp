@@ -38,6 +38,17 @@ Canvas::Canvas(int width, int height, Rgb background)
   }
 }
 
+Canvas::Canvas(const Canvas& source, PixelRect r) {
+  r = {std::max(r.x0, 0), std::max(r.y0, 0), std::min(r.x1, source.w_), std::min(r.y1, source.h_)};
+  w_ = std::max(0, r.x1 - r.x0);
+  h_ = std::max(0, r.y1 - r.y0);
+  rgb_.resize(static_cast<std::size_t>(w_) * h_ * 3);
+  cover_.assign(static_cast<std::size_t>(w_) * h_, 0.0f);
+  clip_ = {0, 0, w_, h_};
+  for (int y = 0; y < h_; ++y)
+    std::copy_n(source.row(r.y0 + y) + 3 * r.x0, 3 * w_, row(y));
+}
+
 Rgb Canvas::pixel(int x, int y) const {
   const float* p = &rgb_[(static_cast<std::size_t>(y) * w_ + x) * 3];
   return {p[0], p[1], p[2]};

@@ -28,6 +28,8 @@ class Canvas {
  public:
   Canvas() = default;
   Canvas(int width, int height, Rgb background = {1, 1, 1});
+  // A copy of the part `r` of `source` (clipped to it), as its own canvas.
+  Canvas(const Canvas& source, PixelRect r);
 
   int width() const { return w_; }
   int height() const { return h_; }

@@ -98,6 +98,28 @@ std::vector<LegendEntry> legend_entries(const Plot& p) {
 
 constexpr double kSwatchWidth = 26, kSwatchGap = 7, kEntryGap = 20;
 
+// Greedy word wrap: lines no wider than `width` (a single over-long word
+// keeps its own line).
+std::vector<std::string> wrap(const std::string& text, int size, double width, const Font& font) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const std::size_t space = text.find(' ', i);
+    const std::string word = text.substr(i, space == std::string::npos ? std::string::npos : space - i);
+    i = space == std::string::npos ? text.size() : space + 1;
+    const std::string candidate = line.empty() ? word : line + " " + word;
+    if (!line.empty() && font.width(candidate, size) > width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = candidate;
+    }
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
 double cap(int size) { return kCapHeightEm * size; }
 
 }  // namespace
@@ -132,19 +154,26 @@ PlotLayout layout_plot(const Plot& plot, const PlotStyle& st, const Font& font) 
     if (rows.empty() || used + entry_width[i] > W - 2 * m) rows.emplace_back();
     rows.back().push_back(i);
   }
-  const double legend_row_h = st.legend_px * 1.6;
+  const double legend_row_h = st.legend_px * (st.compact ? 1.35 : 1.6);
+  if (st.compact) L.tick_length = 3;
 
   // Vertical stack, top down and bottom up.
+  // Title and subtitle start at the left margin and wrap to the width.
   double top = m;
-  double title_base = 0, subtitle_base = 0, legend_top = 0;
-  if (!st.compact && !plot.title.empty()) {
-    title_base = top + cap(st.title_px);
-    top = title_base + st.title_px * 0.55;
-  }
+  std::vector<std::pair<std::string, double>> title_lines, subtitle_lines;  // text, baseline
+  if (!st.compact && !plot.title.empty())
+    for (std::string& s : wrap(plot.title, st.title_px, W - 2 * m, font)) {
+      title_lines.emplace_back(std::move(s), top + cap(st.title_px));
+      top += st.title_px * 1.3;
+    }
   if (!st.compact && !plot.subtitle.empty()) {
-    subtitle_base = top + cap(st.subtitle_px) + 2;
-    top = subtitle_base + st.subtitle_px * 0.5;
+    top += 2;
+    for (std::string& s : wrap(plot.subtitle, st.subtitle_px, W - 2 * m, font)) {
+      subtitle_lines.emplace_back(std::move(s), top + cap(st.subtitle_px));
+      top += st.subtitle_px * 1.35;
+    }
   }
+  double legend_top = 0;
   const bool head_row = st.compact && !plot.y.label.empty();
   legend_top = top;
   top += std::max<std::size_t>(rows.size(), head_row ? 1 : 0) * legend_row_h;
@@ -155,8 +184,8 @@ PlotLayout layout_plot(const Plot& plot, const PlotStyle& st, const Font& font) 
   L.top = top + 2;
   double bottom = H - m;
   if (!st.compact && !plot.x.label.empty()) bottom -= st.label_px * 1.5;
-  const double tick_base_offset = L.tick_length + 4 + cap(st.tick_px);
-  L.bottom = bottom - tick_base_offset - kDescentEm * st.tick_px - 2;
+  const double tick_base_offset = L.tick_length + (st.compact ? 3 : 4) + cap(st.tick_px);
+  L.bottom = bottom - tick_base_offset - kDescentEm * st.tick_px - (st.compact ? 1 : 2);
   L.right = W - m - (st.compact ? 0 : 10);  // room for the last x tick label
 
   // Horizontal layout depends on the y tick labels' width, which (with equal
@@ -192,9 +221,9 @@ PlotLayout layout_plot(const Plot& plot, const PlotStyle& st, const Font& font) 
     return &L.texts.back();
   };
 
-  if (title_base > 0) text(plot.title, L.left, title_base, st.title_px, kTextColour, Anchor::Start, "title");
-  if (subtitle_base > 0)
-    text(plot.subtitle, L.left, subtitle_base, st.subtitle_px, kTickTextColour, Anchor::Start, "subtitle");
+  for (auto& [s, base] : title_lines) text(s, m, base, st.title_px, kTextColour, Anchor::Start, "title");
+  for (auto& [s, base] : subtitle_lines)
+    text(s, m, base, st.subtitle_px, kTickTextColour, Anchor::Start, "subtitle");
 
   // Legend rows, right-aligned to the plot area.
   for (std::size_t r = 0; r < rows.size(); ++r) {

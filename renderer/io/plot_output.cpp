@@ -57,7 +57,8 @@ void write_file_checked(const std::filesystem::path& file, std::span<const unsig
   const bool closed = std::fclose(f) == 0;
   const int close_err = errno;
   if (written != bytes.size() || !flushed || !closed) {
-    std::filesystem::remove(file, ec);
+    // Only a regular file is ours to remove (never a device such as /dev/full).
+    if (std::filesystem::is_regular_file(file, ec)) std::filesystem::remove(file, ec);
     fail(file, "write failed", written != bytes.size() ? write_err : !flushed ? flush_err : close_err);
   }
 }
