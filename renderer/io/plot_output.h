@@ -1,6 +1,6 @@
 // Plot files: every plot is written as STEM.svg and STEM.png. Both are
-// encoded in memory first, then written with checked writes; a failure is an
-// Error(CantCreate) naming the file (SPEC §7, §8).
+// encoded in memory first, then written atomically (io/atomic_file.h); a
+// failure is an Error(CantCreate) naming the file (SPEC §7, §8).
 #pragma once
 
 #include <filesystem>
@@ -28,10 +28,5 @@ PlotFiles write_angular_accel_plot(std::span<const NamedPath> paths, const std::
                                    const PlotStyle& style = time_plot_style());
 PlotFiles write_topdown_plot(std::span<const NamedPath> paths, const std::filesystem::path& out_stem,
                              const PlotStyle& style = topdown_plot_style());
-
-// Writes bytes to `file`, creating missing parent directories; every call
-// is checked, and a partly written file is removed before throwing.
-// (Local until io/atomic_file lands; then plots switch to its atomic write.)
-void write_file_checked(const std::filesystem::path& file, std::span<const unsigned char> bytes);
 
 }  // namespace pathcast::io

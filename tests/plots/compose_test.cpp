@@ -11,6 +11,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 
 #include "base/error.h"
+#include "io/atomic_file.h"
 #include "io/compose_frame.h"
 #include "io/plot_output.h"
 #include "io/plot_raster.h"
@@ -78,9 +79,10 @@ TEST(Compose, FrameIsNPanelsWideAndPanelPlusStripHighAndEven) {
   EXPECT_EQ(odd.height() % 2, 0) << "H+G must be even for H.264";
   ComposeOptions o;
   o.strip_height = 120;
-  EXPECT_EQ(ComparisonComposer(three, 640, 360, o).strip_height(), 120);
-  EXPECT_EQ(ComparisonComposer(three, 640, 361, o).strip_height(), 121);
-  EXPECT_EQ(ComparisonComposer(three, 640, 360).strip_height(), 120);  // H/3
+  EXPECT_EQ(ComparisonComposer(three, 64, 360, o).strip_height(), 120);
+  EXPECT_EQ(ComparisonComposer(three, 64, 361, o).strip_height(), 121);
+  EXPECT_EQ(ComparisonComposer(three, 64, 360).strip_height(), 120);  // H/3
+  EXPECT_EQ(ComparisonComposer(three, 64, 480).strip_height(), 160);
 
   const OIIO::ImageBuf a = noise_panel(96, 64, 3, OIIO::TypeDesc::UINT8, 1), b = noise_panel(96, 64, 3, OIIO::TypeDesc::UINT8, 2),
                        d = noise_panel(96, 64, 3, OIIO::TypeDesc::UINT8, 3);
@@ -279,7 +281,7 @@ TEST(Compose, SampleFrame) {
   const OIIO::ImageBuf* panels[] = {&a, &b, &d};
   const auto dir = test_output_dir("compose");
   const OIIO::ImageBuf frame = c.compose(panels, 2.1);
-  write_file_checked(dir / "compare_frame.png", encode_png(frame));
+  write_file_atomically(dir / "compare_frame.png", encode_png(frame));
   OIIO::ImageBuf back((dir / "compare_frame.png").string());
   ASSERT_TRUE(back.read());
   EXPECT_EQ(back.spec().width, 960);

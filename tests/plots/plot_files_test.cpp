@@ -5,7 +5,11 @@
 
 #include <OpenImageIO/imagebuf.h>
 
+#include "base/error.h"
+#include "io/atomic_file.h"
 #include "io/plot_output.h"
+#include "io/plot_raster.h"
+#include "io/plot_svg.h"
 #include "plots_test_support.h"
 #include "xml_check.h"
 
@@ -37,6 +41,47 @@ TEST(PlotFiles, WritesAllThreePlotsAsSvgAndPng) {
   }
   EXPECT_EQ(speed.svg, dir / "angular_speed.svg");
   EXPECT_EQ(speed.png, dir / "angular_speed.png");
+}
+
+TEST(PlotFiles, StemMayContainDotsAndMissingFoldersAreCreated) {
+  const Paths p;
+  const auto dir = test_output_dir("stems");
+  const auto named = p.named();
+  const PlotFiles f = write_topdown_plot(named, dir / "new" / "sub" / "orbit.v2");
+  EXPECT_EQ(f.svg, dir / "new" / "sub" / "orbit.v2.svg");
+  EXPECT_TRUE(std::filesystem::is_regular_file(f.png));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "new" / "sub"), {}), 2) << "no temporaries left";
+  const XmlDocument doc = parse_xml(read_text(f.svg));
+  EXPECT_TRUE(doc.ok) << doc.error;
+}
+
+TEST(PlotFiles, UnwritableTargetIsACantCreateErrorNamingTheFile) {
+  const auto dir = test_output_dir("unwritable");
+  // A regular file where a folder should be: the folder cannot be created.
+  write_file_atomically(dir / "blocker", std::vector<unsigned char>{'x'});
+  const Paths p;
+  const auto named = p.named();
+  try {
+    write_angular_speed_plot(named, dir / "blocker" / "speed");
+    FAIL() << "wrote below a regular file";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ExitCode::CantCreate);
+    EXPECT_NE(e.formatted().find("blocker"), std::string::npos) << e.formatted();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "speed.svg"));
+}
+
+TEST(PlotFiles, WrittenBytesAreExactlyTheEncodedPlot) {
+  const Paths p;
+  const auto dir = test_output_dir("bytes");
+  const auto named = p.named();
+  const PlotStyle style = time_plot_style();
+  const Plot plot = motion_plot(named, MotionQuantity::AngularAcceleration);
+  const PlotFiles f = write_plot(plot, style, dir / "accel");
+  EXPECT_EQ(read_text(f.svg), render_plot_svg(plot, style));
+  const std::vector<unsigned char> png = encode_png(render_plot_image(plot, style));
+  const std::string on_disk = read_text(f.png);
+  EXPECT_EQ(on_disk, std::string(png.begin(), png.end())) << "PNG output is deterministic";
 }
 
 }  // namespace
