@@ -22,8 +22,6 @@ float srgb_to_linear(float v) {
   return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
 }
 
-unsigned char to_u8(float v) { return static_cast<unsigned char>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
-
 // Raw access to the composed frame (a local, contiguous ImageBuf).
 struct FrameView {
   unsigned char* base;
@@ -41,7 +39,7 @@ struct FrameView {
   }
   void set(int x, int y, int c, float v) const {
     unsigned char* p = pixel(x, y);
-    if (u8) p[c] = to_u8(v);
+    if (u8) p[c] = to_byte(v);
     else std::memcpy(p + 4 * c, &v, 4);
   }
 };
@@ -87,7 +85,7 @@ ComparisonComposer::ComparisonComposer(std::span<const NamedPath> methods, int p
     const float* src = bg.row(y);
     for (int k = 0; k < bg.width() * 3; ++k) {
       const std::size_t j = static_cast<std::size_t>(y) * bg.width() * 3 + k;
-      strip_u8_[j] = to_u8(src[k]);
+      strip_u8_[j] = to_byte(src[k]);
       strip_f32_[j] = float_linear_ ? srgb_to_linear(src[k]) : src[k];
     }
   }

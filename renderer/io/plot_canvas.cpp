@@ -162,7 +162,7 @@ OIIO::ImageBuf Canvas::to_image(OIIO::TypeDesc format) const {
   if (format == OIIO::TypeDesc::UINT8) {
     std::vector<unsigned char> bytes(rgb_.size());
     for (std::size_t i = 0; i < rgb_.size(); ++i)
-      bytes[i] = static_cast<unsigned char>(std::lround(std::clamp(rgb_[i], 0.0f, 1.0f) * 255.0f));
+      bytes[i] = to_byte(rgb_[i]);
     img.set_pixels(OIIO::ROI(0, w_, 0, h_, 0, 1, 0, 3), OIIO::TypeDesc::UINT8, bytes.data());
   } else {
     img.set_pixels(OIIO::ROI(0, w_, 0, h_, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, rgb_.data());

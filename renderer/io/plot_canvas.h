@@ -5,6 +5,7 @@
 // `dst·(1−c) + colour·c`. Coordinates are pixels, (0,0) the top-left corner.
 #pragma once
 
+#include <algorithm>
 #include <span>
 #include <vector>
 
@@ -14,6 +15,12 @@
 #include "io/text_raster.h"
 
 namespace pathcast::io {
+
+// A display value in [0, 1] as an 8-bit code (rounded; clamped first). The
+// one conversion used for every 8-bit output, so images compare exactly.
+inline unsigned char to_byte(float v) {
+  return static_cast<unsigned char>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
+}
 
 struct PixelRect {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // half-open [x0, x1) × [y0, y1)

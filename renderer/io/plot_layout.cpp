@@ -208,7 +208,7 @@ PlotLayout layout_plot(const Plot& plot, const PlotStyle& st, const Font& font) 
       xa.nice_bounds = ya.nice_bounds = false;  // widening would break the aspect
     }
     fit_axis(xr, xa, pw, 100, &L.x_step, &L.x_ticks);
-    fit_axis(yr, ya, ph, st.compact ? 26 : 55, &L.y_step, &L.y_ticks);
+    fit_axis(yr, ya, ph, st.compact ? 26 : 45, &L.y_step, &L.y_ticks);
     tick_label_w = 0;
     for (double v : L.y_ticks) tick_label_w = std::max(tick_label_w, font.width(format_tick(v, L.y_step), st.tick_px));
   }

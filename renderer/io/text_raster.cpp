@@ -110,7 +110,9 @@ TextMask Font::mask(std::string_view utf8, int size_px) const {
   OIIO::ImageBufAlgo::zero(buf);
   const float white = 1.0f;
   if (!OIIO::ImageBufAlgo::render_text(buf, m.origin_x, m.origin_y, text, size_px, path_,
-                                       OIIO::cspan<float>(&white, 1)))
+                                       OIIO::cspan<float>(&white, 1), OIIO::ImageBufAlgo::TextAlignX::Left,
+                                       OIIO::ImageBufAlgo::TextAlignY::Baseline, 0, OIIO::ROI::All(),
+                                       1))  // one thread: a label is too small to share out
     throw Error(ExitCode::Internal, SourceMark{path_, 0, 0}, "cannot render text: " + buf.geterror());
   m.coverage.resize(static_cast<std::size_t>(m.width) * m.height);
   buf.get_pixels(OIIO::ROI(0, m.width, 0, m.height, 0, 1, 0, 1), OIIO::TypeDesc::FLOAT, m.coverage.data());
