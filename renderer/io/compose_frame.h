@@ -10,11 +10,11 @@
 // drawn once at construction; compose() only copies it and draws the cursor.
 #pragma once
 
+#include <OpenImageIO/imagebuf.h>
+
 #include <span>
 #include <string>
 #include <vector>
-
-#include <OpenImageIO/imagebuf.h>
 
 #include "io/compose_strip.h"
 #include "io/plot_motion.h"
@@ -27,12 +27,12 @@ inline constexpr float kLabelBoxOpacity = 0.6f;
 struct ComposeOptions {
   int strip_height = 0;  // 0: max(90, round(H/3)); either way raised by one if H+G would be odd
   std::string font_path = kDefaultFontPath;
-  int label_px = 0;      // method-name font size; 0: clamp(round(H/18), 11, 32)
+  int label_px = 0;  // method-name font size; 0: clamp(round(H/18), 11, 32)
   // Float panels hold linear values (the renderer's film, EXR frames): the
   // strip is converted from display (sRGB) to linear to match. 8-bit panels
   // are display-referred (PNG frames) and get the strip as drawn.
   bool float_panels_linear = true;
-  int samples = 800;     // |ω| samples across the strip
+  int samples = 800;  // |ω| samples across the strip
 };
 
 class ComparisonComposer {
@@ -66,7 +66,7 @@ class ComparisonComposer {
 
  private:
   struct Label {
-    PixelRect box;          // frame pixels
+    PixelRect box;  // frame pixels
     int baseline_x = 0, baseline_y = 0;
     TextMask text;
   };

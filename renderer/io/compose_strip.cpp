@@ -58,7 +58,8 @@ double GraphStrip::value_at(std::size_t i, double t) const {
   if (p.empty()) return 0.0;
   // First sample strictly after t: at a key this skips both one-sided
   // samples, so the interpolation starts from the right-hand limit.
-  const auto after = std::upper_bound(p.begin(), p.end(), t, [](double v, const Point2& q) { return v < q.x; });
+  const auto after =
+      std::upper_bound(p.begin(), p.end(), t, [](double v, const Point2& q) { return v < q.x; });
   if (after == p.begin()) return p.front().y;
   if (after == p.end()) return p.back().y;
   const Point2 a = *(after - 1), b = *after;

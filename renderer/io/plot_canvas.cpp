@@ -29,7 +29,10 @@ double dash_coverage(const Dash& dash, double s) {
 }  // namespace
 
 Canvas::Canvas(int width, int height, Rgb background)
-    : w_(width), h_(height), cover_(static_cast<std::size_t>(width) * height, 0.0f), clip_{0, 0, width, height} {
+    : w_(width),
+      h_(height),
+      cover_(static_cast<std::size_t>(width) * height, 0.0f),
+      clip_{0, 0, width, height} {
   rgb_.resize(static_cast<std::size_t>(width) * height * 3);
   for (std::size_t i = 0; i < rgb_.size(); i += 3) {
     rgb_[i] = background.r;
@@ -45,8 +48,7 @@ Canvas::Canvas(const Canvas& source, PixelRect r) {
   rgb_.resize(static_cast<std::size_t>(w_) * h_ * 3);
   cover_.assign(static_cast<std::size_t>(w_) * h_, 0.0f);
   clip_ = {0, 0, w_, h_};
-  for (int y = 0; y < h_; ++y)
-    std::copy_n(source.row(r.y0 + y) + 3 * r.x0, 3 * w_, row(y));
+  for (int y = 0; y < h_; ++y) std::copy_n(source.row(r.y0 + y) + 3 * r.x0, 3 * w_, row(y));
 }
 
 Rgb Canvas::pixel(int x, int y) const {
@@ -161,8 +163,7 @@ OIIO::ImageBuf Canvas::to_image(OIIO::TypeDesc format) const {
   OIIO::ImageBuf img(OIIO::ImageSpec(w_, h_, 3, format));
   if (format == OIIO::TypeDesc::UINT8) {
     std::vector<unsigned char> bytes(rgb_.size());
-    for (std::size_t i = 0; i < rgb_.size(); ++i)
-      bytes[i] = to_byte(rgb_[i]);
+    for (std::size_t i = 0; i < rgb_.size(); ++i) bytes[i] = to_byte(rgb_[i]);
     img.set_pixels(OIIO::ROI(0, w_, 0, h_, 0, 1, 0, 3), OIIO::TypeDesc::UINT8, bytes.data());
   } else {
     img.set_pixels(OIIO::ROI(0, w_, 0, h_, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, rgb_.data());

@@ -5,11 +5,11 @@
 // `dst·(1−c) + colour·c`. Coordinates are pixels, (0,0) the top-left corner.
 #pragma once
 
+#include <OpenImageIO/imagebuf.h>
+
 #include <algorithm>
 #include <span>
 #include <vector>
-
-#include <OpenImageIO/imagebuf.h>
 
 #include "io/plot_model.h"
 #include "io/text_raster.h"

@@ -51,8 +51,10 @@ Range settle(Range r, const Axis& axis) {
   if (axis.include_zero) r.lo = std::min(r.lo, 0.0), r.hi = std::max(r.hi, 0.0);
   if (r.span() <= 1e-12 * std::max(1.0, std::abs(r.hi))) {
     const double pad = r.hi != 0.0 ? 0.5 * std::abs(r.hi) : 1.0;
-    if (axis.include_zero && r.lo == 0.0) r.hi += pad;
-    else r.lo -= pad, r.hi += pad;
+    if (axis.include_zero && r.lo == 0.0)
+      r.hi += pad;
+    else
+      r.lo -= pad, r.hi += pad;
   }
   return r;
 }
@@ -210,13 +212,15 @@ PlotLayout layout_plot(const Plot& plot, const PlotStyle& st, const Font& font) 
     fit_axis(xr, xa, pw, 100, &L.x_step, &L.x_ticks);
     fit_axis(yr, ya, ph, st.compact ? 26 : 45, &L.y_step, &L.y_ticks);
     tick_label_w = 0;
-    for (double v : L.y_ticks) tick_label_w = std::max(tick_label_w, font.width(format_tick(v, L.y_step), st.tick_px));
+    for (double v : L.y_ticks)
+      tick_label_w = std::max(tick_label_w, font.width(format_tick(v, L.y_step), st.tick_px));
   }
   L.x_lo = xr.lo, L.x_hi = xr.hi, L.y_lo = yr.lo, L.y_hi = yr.hi;
 
   auto text = [&](std::string s, double x, double y, int size, Rgb c, Anchor a, std::string role) {
     TextItem t;
-    t.text = std::move(s), t.x = x, t.y = y, t.size = size, t.colour = c, t.anchor = a, t.role = std::move(role);
+    t.text = std::move(s), t.x = x, t.y = y, t.size = size, t.colour = c, t.anchor = a,
+    t.role = std::move(role);
     L.texts.push_back(std::move(t));
     return &L.texts.back();
   };
@@ -233,14 +237,14 @@ PlotLayout layout_plot(const Plot& plot, const PlotStyle& st, const Font& font) 
     const double cy = legend_top + (r + 0.5) * legend_row_h;
     for (std::size_t i : rows[r]) {
       L.swatches.push_back({entries[i].kind, entries[i].colour, x, x + kSwatchWidth, cy});
-      text(entries[i].label, x + kSwatchWidth + kSwatchGap, cy + cap(st.legend_px) / 2, st.legend_px, kTextColour,
-           Anchor::Start, "legend");
+      text(entries[i].label, x + kSwatchWidth + kSwatchGap, cy + cap(st.legend_px) / 2, st.legend_px,
+           kTextColour, Anchor::Start, "legend");
       x += entry_width[i] + kEntryGap;
     }
   }
   if (head_row)
-    text(plot.y.label, L.left, legend_top + 0.5 * legend_row_h + cap(st.label_px) / 2, st.label_px, kTextColour,
-         Anchor::Start, "axis-label");
+    text(plot.y.label, L.left, legend_top + 0.5 * legend_row_h + cap(st.label_px) / 2, st.label_px,
+         kTextColour, Anchor::Start, "axis-label");
 
   // Tick labels; in compact mode the x label ends the tick row instead.
   const double tick_base = L.bottom + tick_base_offset;
@@ -263,8 +267,8 @@ PlotLayout layout_plot(const Plot& plot, const PlotStyle& st, const Font& font) 
     text(plot.x.label, 0.5 * (L.left + L.right), H - m - kDescentEm * st.label_px, st.label_px, kTextColour,
          Anchor::Middle, "axis-label");
   if (!st.compact && !plot.y.label.empty())
-    text(plot.y.label, m + cap(st.label_px), 0.5 * (L.top + L.bottom), st.label_px, kTextColour, Anchor::Middle,
-         "axis-label")
+    text(plot.y.label, m + cap(st.label_px), 0.5 * (L.top + L.bottom), st.label_px, kTextColour,
+         Anchor::Middle, "axis-label")
         ->vertical = true;
 
   // Marker labels above the frame; one that would overlap its left

@@ -1,9 +1,9 @@
 #include "io/plot_motion.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 #include <glm/geometric.hpp>
 
 namespace pathcast::io {
@@ -33,7 +33,8 @@ std::vector<SampleTime> sample_times(const CameraPath& p, int samples) {
   const int n = std::max(2, samples);
   for (int j = 0; j < n; ++j) {
     const double t = j == n - 1 ? t1 : t0 + (t1 - t0) * j / (n - 1);
-    const bool near_key = std::any_of(keys.begin(), keys.end(), [&](double k) { return std::abs(t - k) < eps; });
+    const bool near_key =
+        std::any_of(keys.begin(), keys.end(), [&](double k) { return std::abs(t - k) < eps; });
     if (!near_key) out.push_back({t, j == n - 1 ? Side::Left : Side::Right});
   }
   for (double k : keys) out.push_back({k, Side::Left}), out.push_back({k, Side::Right});
@@ -61,13 +62,15 @@ Plot motion_plot(std::span<const NamedPath> paths, MotionQuantity q, int samples
   Plot plot;
   const bool speed = q == MotionQuantity::AngularSpeed;
   plot.title = speed ? "Angular speed |ω(t)|" : "Angular acceleration |α(t)|";
-  plot.subtitle = speed ? "Both one-sided limits are drawn at each key: a vertical step is a jump in angular velocity"
-                        : "A vertical step is a jump in angular acceleration; a jump in ω itself is an impulse in α "
-                          "and is not drawn";
+  plot.subtitle =
+      speed ? "Both one-sided limits are drawn at each key: a vertical step is a jump in angular velocity"
+            : "A vertical step is a jump in angular acceleration; a jump in ω itself is an impulse in α "
+              "and is not drawn";
   plot.x = {"time (s)", false, false, false};
   plot.y = {speed ? "|ω| (rad/s)" : "|α| (rad/s²)", true, true, false};
   for (std::size_t i = 0; i < paths.size(); ++i)
-    plot.series.push_back({paths[i].name, series_colour(i), sample_motion_curve(paths[i].path, q, samples), true});
+    plot.series.push_back(
+        {paths[i].name, series_colour(i), sample_motion_curve(paths[i].path, q, samples), true});
   if (!paths.empty()) add_key_markers(plot, paths.front().path);
   return plot;
 }
@@ -88,7 +91,8 @@ Plot topdown_plot(std::span<const NamedPath> paths, int samples) {
     for (const auto& s : sample_times(np.path, samples)) {
       const glm::dvec3 p = np.path.pose_at(s.t).position;
       c.push_back({p.x, p.z});
-      x_lo = std::min(x_lo, p.x), x_hi = std::max(x_hi, p.x), z_lo = std::min(z_lo, p.z), z_hi = std::max(z_hi, p.z);
+      x_lo = std::min(x_lo, p.x), x_hi = std::max(x_hi, p.x), z_lo = std::min(z_lo, p.z),
+      z_hi = std::max(z_hi, p.z);
     }
   }
   const bool shared = std::all_of(curves.begin(), curves.end(), [&](const std::vector<Point2>& c) {
@@ -122,8 +126,9 @@ Plot topdown_plot(std::span<const NamedPath> paths, int samples) {
     }
     plot.arrow_groups.push_back(std::move(g));
   }
-  plot.subtitle = fmt::format("Arrows: view direction every {} frame{}, shortened as the camera looks up or down",
-                              stride, stride == 1 ? "" : "s");
+  plot.subtitle =
+      fmt::format("Arrows: view direction every {} frame{}, shortened as the camera looks up or down", stride,
+                  stride == 1 ? "" : "s");
 
   PointGroup keys{"keys", rgb8(0x22, 0x22, 0x22), {}};
   const auto& spec_keys = paths[0].path.spec().keys;

@@ -27,7 +27,8 @@ enum class MotionQuantity {
 // plus, at every interior key, both one-sided limits (SPEC §5) — left first —
 // so a jump is drawn as a vertical step at exactly the key time, never as a
 // slope between neighbouring samples. In time order; x = t, y = value.
-std::vector<Point2> sample_motion_curve(const path::CameraPath& path, MotionQuantity quantity, int samples = 600);
+std::vector<Point2> sample_motion_curve(const path::CameraPath& path, MotionQuantity quantity,
+                                        int samples = 600);
 
 // One series per path in series_colour(i), a dashed marker per key time.
 Plot motion_plot(std::span<const NamedPath> paths, MotionQuantity quantity, int samples = 600);

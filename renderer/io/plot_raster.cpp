@@ -1,9 +1,9 @@
 #include "io/plot_raster.h"
 
-#include <cmath>
-
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
+
+#include <cmath>
 
 #include "base/error.h"
 
@@ -17,7 +17,9 @@ ArrowHead arrow_head(Point2 from, Point2 tip) {
   const double hl = std::min(kArrowHeadLength, std::max(len, 0.0));
   const double hw = kArrowHeadHalfWidth * (hl / kArrowHeadLength);
   const Point2 base{tip.x - ux * hl, tip.y - uy * hl};
-  return {tip, {base.x - uy * hw, base.y + ux * hw}, {base.x + uy * hw, base.y - ux * hw},
+  return {tip,
+          {base.x - uy * hw, base.y + ux * hw},
+          {base.x + uy * hw, base.y - ux * hw},
           {tip.x - ux * hl * 0.8, tip.y - uy * hl * 0.8}};
 }
 
@@ -83,8 +85,8 @@ void draw_plot(Canvas& c, const Plot& plot, const PlotLayout& L, const PlotStyle
   // Data is clipped to the plot area, widened by a line width so a curve
   // lying on the frame keeps its full thickness.
   const int pad = static_cast<int>(std::ceil(style.line_width));
-  c.set_clip({static_cast<int>(L.left) - pad, static_cast<int>(L.top) - pad, static_cast<int>(L.right) + pad + 1,
-              static_cast<int>(L.bottom) + pad + 1});
+  c.set_clip({static_cast<int>(L.left) - pad, static_cast<int>(L.top) - pad,
+              static_cast<int>(L.right) + pad + 1, static_cast<int>(L.bottom) + pad + 1});
   std::vector<Point2> pts;
   for (const Series& s : plot.series) {
     pts.clear();

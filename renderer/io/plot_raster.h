@@ -2,10 +2,10 @@
 // anti-aliased (plot_canvas.h), text by FreeType through OIIO (text_raster.h).
 #pragma once
 
+#include <OpenImageIO/imagebuf.h>
+
 #include <string>
 #include <vector>
-
-#include <OpenImageIO/imagebuf.h>
 
 #include "io/plot_canvas.h"
 #include "io/plot_layout.h"

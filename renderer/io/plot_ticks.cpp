@@ -1,9 +1,9 @@
 #include "io/plot_ticks.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 
 namespace pathcast::io {
 

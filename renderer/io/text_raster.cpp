@@ -1,9 +1,9 @@
 #include "io/text_raster.h"
 
-#include <filesystem>
-
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+
+#include <filesystem>
 
 #include "base/error.h"
 
@@ -32,35 +32,57 @@ char32_t next_codepoint(std::string_view s, std::size_t& i) {
 }
 
 const char* ascii_for(char32_t cp) {
-  static constexpr const char* kGreekLower[] = {"alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta",
-                                                "theta", "iota", "kappa", "lambda", "mu", "nu", "xi", "omicron",
-                                                "pi", "rho", "sigma", "sigma", "tau", "upsilon", "phi", "chi",
-                                                "psi", "omega"};
-  static constexpr const char* kGreekUpper[] = {"Alpha", "Beta", "Gamma", "Delta", "Epsilon", "Zeta", "Eta",
-                                                "Theta", "Iota", "Kappa", "Lambda", "Mu", "Nu", "Xi", "Omicron",
-                                                "Pi", "Rho", "?", "Sigma", "Tau", "Upsilon", "Phi", "Chi",
-                                                "Psi", "Omega"};
+  static constexpr const char* kGreekLower[] = {
+      "alpha", "beta",   "gamma",   "delta", "epsilon", "zeta",    "eta",  "theta", "iota",
+      "kappa", "lambda", "mu",      "nu",    "xi",      "omicron", "pi",   "rho",   "sigma",
+      "sigma", "tau",    "upsilon", "phi",   "chi",     "psi",     "omega"};
+  static constexpr const char* kGreekUpper[] = {
+      "Alpha", "Beta",   "Gamma",   "Delta", "Epsilon", "Zeta",    "Eta",  "Theta", "Iota",
+      "Kappa", "Lambda", "Mu",      "Nu",    "Xi",      "Omicron", "Pi",   "Rho",   "?",
+      "Sigma", "Tau",    "Upsilon", "Phi",   "Chi",     "Psi",     "Omega"};
   if (cp >= 0x3B1 && cp <= 0x3C9) return kGreekLower[cp - 0x3B1];
   if (cp >= 0x391 && cp <= 0x3A9) return kGreekUpper[cp - 0x391];
   switch (cp) {
-    case 0xB2: return "^2";
-    case 0xB3: return "^3";
-    case 0xB9: return "^1";
-    case 0xB0: return " deg";
-    case 0xB7: case 0x22C5: return "*";
-    case 0xD7: return "x";
-    case 0x2212: case 0x2013: return "-";
-    case 0x2014: return "--";
-    case 0x2192: return "->";
-    case 0x2190: return "<-";
-    case 0x2248: return "~";
-    case 0x2264: return "<=";
-    case 0x2265: return ">=";
-    case 0x2018: case 0x2019: return "'";
-    case 0x201C: case 0x201D: return "\"";
-    case 0x2026: return "...";
-    case 0xA0: return " ";
-    default: return "?";
+    case 0xB2:
+      return "^2";
+    case 0xB3:
+      return "^3";
+    case 0xB9:
+      return "^1";
+    case 0xB0:
+      return " deg";
+    case 0xB7:
+    case 0x22C5:
+      return "*";
+    case 0xD7:
+      return "x";
+    case 0x2212:
+    case 0x2013:
+      return "-";
+    case 0x2014:
+      return "--";
+    case 0x2192:
+      return "->";
+    case 0x2190:
+      return "<-";
+    case 0x2248:
+      return "~";
+    case 0x2264:
+      return "<=";
+    case 0x2265:
+      return ">=";
+    case 0x2018:
+    case 0x2019:
+      return "'";
+    case 0x201C:
+    case 0x201D:
+      return "\"";
+    case 0x2026:
+      return "...";
+    case 0xA0:
+      return " ";
+    default:
+      return "?";
   }
 }
 
@@ -71,8 +93,10 @@ std::string ascii_fallback(std::string_view s) {
   out.reserve(s.size());
   for (std::size_t i = 0; i < s.size();) {
     const char32_t cp = next_codepoint(s, i);
-    if (cp < 0x80) out += static_cast<char>(cp);
-    else out += ascii_for(cp);
+    if (cp < 0x80)
+      out += static_cast<char>(cp);
+    else
+      out += ascii_for(cp);
   }
   return out;
 }

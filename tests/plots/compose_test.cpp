@@ -1,14 +1,13 @@
 // Comparison frames: size, bit-identical panels outside the label boxes,
 // legible labels, a static strip reused for every frame, and a cursor that
 // follows the frame time.
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
 #include "base/error.h"
 #include "io/atomic_file.h"
@@ -31,7 +30,9 @@ struct Methods {
   CameraPath squad{spec, OrientationMethod::Squad, PositionMethod::Bezier};
   CameraPath uniform{spec, OrientationMethod::SquadUniform, PositionMethod::Bezier};
   std::vector<NamedPath> two() const { return {{"slerp", slerp}, {"squad", squad}}; }
-  std::vector<NamedPath> three() const { return {{"slerp", slerp}, {"squad", squad}, {"squad-uniform", uniform}}; }
+  std::vector<NamedPath> three() const {
+    return {{"slerp", slerp}, {"squad", squad}, {"squad-uniform", uniform}};
+  }
 };
 
 // A panel of random pixels (every bit matters for the identity checks).
@@ -84,7 +85,8 @@ TEST(Compose, FrameIsNPanelsWideAndPanelPlusStripHighAndEven) {
   EXPECT_EQ(ComparisonComposer(three, 64, 360).strip_height(), 120);  // H/3
   EXPECT_EQ(ComparisonComposer(three, 64, 480).strip_height(), 160);
 
-  const OIIO::ImageBuf a = noise_panel(96, 64, 3, OIIO::TypeDesc::UINT8, 1), b = noise_panel(96, 64, 3, OIIO::TypeDesc::UINT8, 2),
+  const OIIO::ImageBuf a = noise_panel(96, 64, 3, OIIO::TypeDesc::UINT8, 1),
+                       b = noise_panel(96, 64, 3, OIIO::TypeDesc::UINT8, 2),
                        d = noise_panel(96, 64, 3, OIIO::TypeDesc::UINT8, 3);
   const OIIO::ImageBuf* panels[] = {&a, &b, &d};
   const OIIO::ImageBuf frame = c.compose(panels, 1.0);
@@ -98,10 +100,12 @@ void expect_panels_identical_outside_labels(OIIO::TypeDesc format, int channels)
   const Methods m;
   const auto two = m.two();
   const ComparisonComposer c(two, 80, 60);
-  const OIIO::ImageBuf a = noise_panel(80, 60, channels, format, 7), b = noise_panel(80, 60, channels, format, 8);
+  const OIIO::ImageBuf a = noise_panel(80, 60, channels, format, 7),
+                       b = noise_panel(80, 60, channels, format, 8);
   const OIIO::ImageBuf* panels[] = {&a, &b};
   const OIIO::ImageBuf frame = c.compose(panels, 2.0);
-  const OIIO::TypeDesc out_format = format == OIIO::TypeDesc::UINT8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
+  const OIIO::TypeDesc out_format =
+      format == OIIO::TypeDesc::UINT8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
   ASSERT_EQ(frame.spec().format, out_format);
   int outside = 0, changed_inside = 0;
   for (int i = 0; i < 2; ++i) {
@@ -125,7 +129,8 @@ void expect_panels_identical_outside_labels(OIIO::TypeDesc format, int channels)
           float fv[3], pv[4];
           frame.getpixel(fx, y, fv, 3);
           p.getpixel(x, y, pv, 4);
-          ASSERT_TRUE(fv[0] == pv[0] && fv[1] == pv[1] && fv[2] == pv[2]) << "panel " << i << " pixel " << x << "," << y;
+          ASSERT_TRUE(fv[0] == pv[0] && fv[1] == pv[1] && fv[2] == pv[2])
+              << "panel " << i << " pixel " << x << "," << y;
         }
         ++outside;
       }
@@ -218,7 +223,8 @@ TEST(Compose, StripShowsEveryMethodColour) {
   const OIIO::ImageBuf bg = c.strip().background().to_image(OIIO::TypeDesc::UINT8);
   for (std::size_t i = 0; i < three.size(); ++i) {
     const Rgb want = series_colour(i);
-    const std::array<int, 3> w{static_cast<int>(std::lround(want.r * 255)), static_cast<int>(std::lround(want.g * 255)),
+    const std::array<int, 3> w{static_cast<int>(std::lround(want.r * 255)),
+                               static_cast<int>(std::lround(want.g * 255)),
                                static_cast<int>(std::lround(want.b * 255))};
     int hits = 0;
     for (int y = 0; y < bg.spec().height; ++y)
@@ -261,8 +267,9 @@ TEST(Compose, MismatchedPanelsAreAnInternalError) {
   const OIIO::ImageBuf* one[] = {&a};
   const OIIO::ImageBuf* wrong_size[] = {&a, &small};
   const OIIO::ImageBuf* mixed[] = {&a, &flt};
-  for (auto panels : {std::span<const OIIO::ImageBuf* const>(one), std::span<const OIIO::ImageBuf* const>(wrong_size),
-                      std::span<const OIIO::ImageBuf* const>(mixed)}) {
+  for (auto panels :
+       {std::span<const OIIO::ImageBuf* const>(one), std::span<const OIIO::ImageBuf* const>(wrong_size),
+        std::span<const OIIO::ImageBuf* const>(mixed)}) {
     try {
       (void)c.compose(panels, 0.0);
       ADD_FAILURE() << "accepted bad panels";
@@ -277,7 +284,8 @@ TEST(Compose, SampleFrame) {
   const Methods m;
   const auto three = m.three();
   const ComparisonComposer c(three, 320, 180);
-  const OIIO::ImageBuf a = picture_panel(320, 180, 0.0f), b = picture_panel(320, 180, 0.5f), d = picture_panel(320, 180, 1.0f);
+  const OIIO::ImageBuf a = picture_panel(320, 180, 0.0f), b = picture_panel(320, 180, 0.5f),
+                       d = picture_panel(320, 180, 1.0f);
   const OIIO::ImageBuf* panels[] = {&a, &b, &d};
   const auto dir = test_output_dir("compose");
   const OIIO::ImageBuf frame = c.compose(panels, 2.1);

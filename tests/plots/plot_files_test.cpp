@@ -1,9 +1,8 @@
 // The plot files of issue 4: STEM.svg parses as XML with one curve per
 // method named in the legend; STEM.png reads back at the style's size and
 // shows every series colour.
-#include <gtest/gtest.h>
-
 #include <OpenImageIO/imagebuf.h>
+#include <gtest/gtest.h>
 
 #include "base/error.h"
 #include "io/atomic_file.h"
@@ -50,7 +49,8 @@ TEST(PlotFiles, StemMayContainDotsAndMissingFoldersAreCreated) {
   const PlotFiles f = write_topdown_plot(named, dir / "new" / "sub" / "orbit.v2");
   EXPECT_EQ(f.svg, dir / "new" / "sub" / "orbit.v2.svg");
   EXPECT_TRUE(std::filesystem::is_regular_file(f.png));
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "new" / "sub"), {}), 2) << "no temporaries left";
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "new" / "sub"), {}), 2)
+      << "no temporaries left";
   const XmlDocument doc = parse_xml(read_text(f.svg));
   EXPECT_TRUE(doc.ok) << doc.error;
 }

@@ -1,11 +1,12 @@
 // Layout: nothing clipped, equal aspect for the top view, ranges that hold
 // the data, and key labels that never overlap.
+#include "io/plot_layout.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "io/compose_strip.h"
-#include "io/plot_layout.h"
 #include "io/plot_motion.h"
 #include "io/plot_output.h"
 #include "plots_test_support.h"
@@ -39,7 +40,8 @@ void expect_nothing_clipped(const PlotLayout& L, const Font& font) {
     EXPECT_LE(b.x1, L.width) << t.text;
     EXPECT_LE(b.y1, L.height) << t.text;
   }
-  for (const LegendSwatch& s : L.swatches) EXPECT_TRUE(s.x0 >= 0 && s.x1 <= L.width && s.y > 0 && s.y < L.height);
+  for (const LegendSwatch& s : L.swatches)
+    EXPECT_TRUE(s.x0 >= 0 && s.x1 <= L.width && s.y > 0 && s.y < L.height);
   EXPECT_LT(L.left, L.right);
   EXPECT_LT(L.top, L.bottom);
 }

@@ -1,13 +1,13 @@
 // The data behind the motion plots: dense samples with both one-sided
 // limits at every key, so slerp's jumps are steps and squad's curve is not.
+#include "io/plot_motion.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
-#include "io/plot_motion.h"
 #include "plots_test_support.h"
 
 namespace pathcast::io {
@@ -35,7 +35,8 @@ TEST(MotionCurve, DenseSortedAndExactlyTwoSamplesAtEveryInteriorKey) {
   EXPECT_GE(pts.size(), 450u);
   EXPECT_EQ(pts.front().x, p.start_time());
   EXPECT_EQ(pts.back().x, p.end_time());
-  EXPECT_TRUE(std::is_sorted(pts.begin(), pts.end(), [](const Point2& a, const Point2& b) { return a.x < b.x; }));
+  EXPECT_TRUE(
+      std::is_sorted(pts.begin(), pts.end(), [](const Point2& a, const Point2& b) { return a.x < b.x; }));
   for (int i = 1; i < p.segment_count(); ++i) (void)samples_at_key(pts, p.key_time(i));
   // Every sample is |ω| of the path at its time (Right side inside a segment).
   for (std::size_t j = 0; j < pts.size(); j += 37)

@@ -1,16 +1,16 @@
 // The raster side: exact anti-aliased coverage on the canvas, the PNG of a
 // plot at the style's size with every series colour, and text in it.
+#include "io/plot_raster.h"
+
+#include <OpenImageIO/imagebuf.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include <OpenImageIO/imagebuf.h>
-
 #include "io/plot_canvas.h"
 #include "io/plot_motion.h"
 #include "io/plot_output.h"
-#include "io/plot_raster.h"
 #include "plots_test_support.h"
 
 namespace pathcast::io {
@@ -26,10 +26,10 @@ constexpr Rgb kBlack{0, 0, 0};
 TEST(Canvas, BoxCoverageIsTheExactAreaOverlap) {
   Canvas c(4, 4, {1, 1, 1});
   c.fill_rect(1.0, 1.0, 2.5, 2.25, kBlack);
-  EXPECT_FLOAT_EQ(c.pixel(1, 1).r, 0.0f);   // fully inside
-  EXPECT_FLOAT_EQ(c.pixel(2, 1).r, 0.5f);   // half its width
-  EXPECT_FLOAT_EQ(c.pixel(1, 2).r, 0.75f);  // a quarter of its height
-  EXPECT_FLOAT_EQ(c.pixel(2, 2).r, 0.875f); // an eighth
+  EXPECT_FLOAT_EQ(c.pixel(1, 1).r, 0.0f);    // fully inside
+  EXPECT_FLOAT_EQ(c.pixel(2, 1).r, 0.5f);    // half its width
+  EXPECT_FLOAT_EQ(c.pixel(1, 2).r, 0.75f);   // a quarter of its height
+  EXPECT_FLOAT_EQ(c.pixel(2, 2).r, 0.875f);  // an eighth
   EXPECT_FLOAT_EQ(c.pixel(0, 0).r, 1.0f);
   EXPECT_FLOAT_EQ(c.pixel(3, 3).r, 1.0f);
 }
@@ -67,7 +67,8 @@ TEST(Canvas, PolylineJointsAreBlendedOnce) {
   EXPECT_FLOAT_EQ(c.pixel(10, 19).r, 0.5f);
   EXPECT_FLOAT_EQ(c.pixel(20, 10).r, 0.5f);
   for (int y = 0; y < 40; ++y)
-    for (int x = 0; x < 40; ++x) EXPECT_GE(c.pixel(x, y).r, 0.5f) << "no double blending at " << x << "," << y;
+    for (int x = 0; x < 40; ++x)
+      EXPECT_GE(c.pixel(x, y).r, 0.5f) << "no double blending at " << x << "," << y;
 }
 
 TEST(Canvas, DotCoverageSumsToTheDiscArea) {
@@ -105,7 +106,8 @@ struct TwoMethods {
 };
 
 int count_colour(const OIIO::ImageBuf& img, Rgb c) {
-  const std::array<int, 3> want{static_cast<int>(std::lround(c.r * 255)), static_cast<int>(std::lround(c.g * 255)),
+  const std::array<int, 3> want{static_cast<int>(std::lround(c.r * 255)),
+                                static_cast<int>(std::lround(c.g * 255)),
                                 static_cast<int>(std::lround(c.b * 255))};
   int n = 0;
   for (int y = 0; y < img.spec().height; ++y)

@@ -1,12 +1,13 @@
 // The SVG writer: well-formed XML, one polyline per series named in the
 // legend, escaped text, and coordinates from the shared layout.
+#include "io/plot_svg.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <sstream>
 
 #include "io/plot_motion.h"
-#include "io/plot_svg.h"
 #include "plots_test_support.h"
 #include "xml_check.h"
 
@@ -37,7 +38,9 @@ struct Three {
   CameraPath slerp{spec, OrientationMethod::Slerp, PositionMethod::Bezier};
   CameraPath squad{spec, OrientationMethod::Squad, PositionMethod::Bezier};
   CameraPath uniform{spec, OrientationMethod::SquadUniform, PositionMethod::Bezier};
-  std::vector<NamedPath> named() const { return {{"slerp", slerp}, {"squad", squad}, {"squad-uniform", uniform}}; }
+  std::vector<NamedPath> named() const {
+    return {{"slerp", slerp}, {"squad", squad}, {"squad-uniform", uniform}};
+  }
 };
 
 TEST(PlotSvg, AngularSpeedIsWellFormedWithOneCurvePerMethod) {
@@ -99,7 +102,8 @@ TEST(PlotSvg, TopdownIsWellFormedWithArrowsAndKeyDots) {
   for (const ArrowGroup& g : plot.arrow_groups) arrows += g.arrows.size();
   EXPECT_EQ(doc.root.find_all("polygon").size(), arrows + plot.arrow_groups.size());  // + legend swatches
   const std::vector<std::string> legend = legend_texts(doc.root);
-  for (const NamedPath& n : named) EXPECT_NE(std::find(legend.begin(), legend.end(), n.name + " view"), legend.end());
+  for (const NamedPath& n : named)
+    EXPECT_NE(std::find(legend.begin(), legend.end(), n.name + " view"), legend.end());
 }
 
 TEST(PlotSvg, NamesAreEscaped) {

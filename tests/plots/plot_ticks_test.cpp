@@ -1,9 +1,9 @@
 // Nice tick steps (1-2-5 series) and their labels.
+#include "io/plot_ticks.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "io/plot_ticks.h"
 
 namespace pathcast::io {
 namespace {
@@ -27,10 +27,13 @@ TEST(PlotTicks, EveryStepIsOneTwoOrFiveTimesAPowerOfTen) {
       const double s = nice_step(-0.3 * span, 0.7 * span, n);
       EXPECT_LE(span / s, n * (1 + 1e-9)) << span << " " << n;
       const double mantissa = s / std::pow(10.0, std::floor(std::log10(s) + 1e-12));
-      EXPECT_TRUE(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 || std::abs(mantissa - 5) < 1e-9)
+      EXPECT_TRUE(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 ||
+                  std::abs(mantissa - 5) < 1e-9)
           << s;
       // The next smaller 1-2-5 value would not fit: the step is the smallest.
-      const double smaller = std::abs(mantissa - 1) < 1e-9 ? s / 2 : std::abs(mantissa - 2) < 1e-9 ? s / 2 : s * 0.4;
+      const double smaller = std::abs(mantissa - 1) < 1e-9   ? s / 2
+                             : std::abs(mantissa - 2) < 1e-9 ? s / 2
+                                                             : s * 0.4;
       EXPECT_GT(span / smaller, n * (1 + 1e-9)) << span << " " << n;
     }
 }

@@ -3,15 +3,15 @@
 // folders under the build tree, and image helpers.
 #pragma once
 
+#include <OpenImageIO/imagebuf.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-#include <string>
-
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
-#include <OpenImageIO/imagebuf.h>
+#include <sstream>
+#include <string>
 
 #include "path/camera_path.h"
 #include "path/keyframes.h"
@@ -45,7 +45,8 @@ inline path::PathSpec orbit_spec() {
 
 // A fresh, empty folder for one test's files under the build tree.
 inline std::filesystem::path test_output_dir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(PATHCAST_BINARY_DIR) / "test-output" / "plots" / name;
+  const std::filesystem::path dir =
+      std::filesystem::path(PATHCAST_BINARY_DIR) / "test-output" / "plots" / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -1,11 +1,12 @@
 // Text masks from the font file, the ASCII fallback for OIIO 2.4's UTF-8
 // decoding, and the errors of a missing font.
+#include "io/text_raster.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "base/error.h"
-#include "io/text_raster.h"
 
 namespace pathcast::io {
 namespace {
@@ -18,8 +19,14 @@ TEST(TextRaster, AsciiFallbackSpellsSymbolsOut) {
   EXPECT_EQ(ascii_fallback("Ω"), "Omega");
   EXPECT_EQ(ascii_fallback("日"), "?");
   EXPECT_EQ(ascii_fallback("a\xC3"), "a?") << "truncated sequence";
-  EXPECT_EQ(ascii_fallback("\xFF" "b"), "?b") << "invalid lead byte";
-  EXPECT_EQ(ascii_fallback("\xCF" "b"), "?b") << "missing continuation byte";
+  EXPECT_EQ(ascii_fallback("\xFF"
+                           "b"),
+            "?b")
+      << "invalid lead byte";
+  EXPECT_EQ(ascii_fallback("\xCF"
+                           "b"),
+            "?b")
+      << "missing continuation byte";
 }
 
 TEST(TextRaster, MaskHasInkNearTheBaselineOrigin) {

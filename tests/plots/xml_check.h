@@ -84,7 +84,9 @@ class XmlParser {
     if (s_.substr(i_ + 4, end - i_ - 4).find("--") != std::string_view::npos) fail("'--' inside a comment");
     i_ = end + 3;
   }
-  static bool name_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == ':'; }
+  static bool name_start(char c) {
+    return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == ':';
+  }
   static bool name_char(char c) {
     return name_start(c) || std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '.';
   }
@@ -105,13 +107,20 @@ class XmlParser {
       const auto semi = s_.find(';', i_);
       if (semi == std::string_view::npos) fail("unterminated entity");
       const std::string_view ent = s_.substr(i_ + 1, semi - i_ - 1);
-      if (ent == "amp") out += '&';
-      else if (ent == "lt") out += '<';
-      else if (ent == "gt") out += '>';
-      else if (ent == "quot") out += '"';
-      else if (ent == "apos") out += '\'';
-      else if (ent.size() > 1 && ent[0] == '#') out += '?';  // numeric reference: valid, value unneeded
-      else fail("unknown entity &" + std::string(ent) + ";");
+      if (ent == "amp")
+        out += '&';
+      else if (ent == "lt")
+        out += '<';
+      else if (ent == "gt")
+        out += '>';
+      else if (ent == "quot")
+        out += '"';
+      else if (ent == "apos")
+        out += '\'';
+      else if (ent.size() > 1 && ent[0] == '#')
+        out += '?';  // numeric reference: valid, value unneeded
+      else
+        fail("unknown entity &" + std::string(ent) + ";");
       i_ = semi + 1;
     }
     return out;

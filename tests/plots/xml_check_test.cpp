@@ -1,15 +1,16 @@
 // The XML checker the SVG tests rely on: it must reject what is not
 // well-formed, or the SVG tests could not fail.
-#include <gtest/gtest.h>
-
 #include "xml_check.h"
+
+#include <gtest/gtest.h>
 
 namespace pathcast::io::testing {
 namespace {
 
 TEST(XmlCheck, AcceptsWellFormedDocuments) {
   const XmlDocument d = parse_xml(
-      "<?xml version=\"1.0\"?>\n<!-- c --><svg a=\"1\" b='x &amp; y'><g><line/><text>a &lt; b &#945;</text></g>"
+      "<?xml version=\"1.0\"?>\n<!-- c --><svg a=\"1\" b='x &amp; y'><g><line/><text>a &lt; b "
+      "&#945;</text></g>"
       "<!-- inner --></svg>\n");
   ASSERT_TRUE(d.ok) << d.error;
   EXPECT_EQ(d.root.name, "svg");
@@ -21,20 +22,20 @@ TEST(XmlCheck, AcceptsWellFormedDocuments) {
 
 TEST(XmlCheck, RejectsMalformedDocuments) {
   for (const char* bad : {
-           "",                              // no root
-           "<a>",                           // unclosed
-           "<a></b>",                       // mismatched
-           "<a><b></a></b>",                // badly nested
-           "<a/><b/>",                      // two roots
-           "<a x=1/>",                      // unquoted attribute
-           "<a x=\"1\" x=\"2\"/>",          // duplicate attribute
-           "<a x=\"1\"y=\"2\"/>",           // no space between attributes
-           "<a>&nbsp;</a>",                 // undefined entity
-           "<a>AT&T</a>",                   // bare ampersand
-           "<a x=\"<\"/>",                  // '<' in a value
-           "<a><!-- a -- b --></a>",        // '--' in a comment
-           "<1a/>",                         // bad name
-           "<a>text",                       // unterminated content
+           "",                        // no root
+           "<a>",                     // unclosed
+           "<a></b>",                 // mismatched
+           "<a><b></a></b>",          // badly nested
+           "<a/><b/>",                // two roots
+           "<a x=1/>",                // unquoted attribute
+           "<a x=\"1\" x=\"2\"/>",    // duplicate attribute
+           "<a x=\"1\"y=\"2\"/>",     // no space between attributes
+           "<a>&nbsp;</a>",           // undefined entity
+           "<a>AT&T</a>",             // bare ampersand
+           "<a x=\"<\"/>",            // '<' in a value
+           "<a><!-- a -- b --></a>",  // '--' in a comment
+           "<1a/>",                   // bad name
+           "<a>text",                 // unterminated content
        }) {
     const XmlDocument d = parse_xml(bad);
     EXPECT_FALSE(d.ok) << "accepted: " << bad;
