@@ -8,6 +8,10 @@
 // rectangle inset from the panel's top-left corner, darkened (60 % black)
 // behind white text. The strip's static part (curves, key ticks, legend) is
 // drawn once at construction; compose() only copies it and draws the cursor.
+// The width N·W is kept as given: for H.264 the panels must have an even
+// total width (only the height is evened out here). compose() is const and
+// keeps no state, so frames may be composed on several threads at once.
+// The paths are read only while the constructor runs.
 #pragma once
 
 #include <OpenImageIO/imagebuf.h>
