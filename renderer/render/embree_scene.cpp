@@ -25,7 +25,8 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 struct EmbreeScene::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  std::vector<glm::vec3> albedo;
+  std::vector<glm::vec3> albedo;  // while building; then split into channels
+  std::vector<float> albedo_r, albedo_g, albedo_b;
   Lighting lighting;
   SceneStats stats;
   double extent = 1.0;
@@ -146,6 +147,11 @@ struct EmbreeScene::Impl {
     check("building the scene");
     const std::size_t geometries = albedo.size();
     albedo.emplace_back(0.0f);  // the miss entry
+    for (const glm::vec3& a : albedo) {
+      albedo_r.push_back(a.x);
+      albedo_g.push_back(a.y);
+      albedo_b.push_back(a.z);
+    }
     stats.build_seconds = seconds_since(start);
     stats.geometries = geometries;
     stats.degenerate_dropped = geometry.degenerate_dropped;
@@ -186,7 +192,10 @@ EmbreeScene::EmbreeScene(EmbreeScene&&) noexcept = default;
 EmbreeScene& EmbreeScene::operator=(EmbreeScene&&) noexcept = default;
 
 RTCScene EmbreeScene::handle() const { return impl_->scene; }
-const glm::vec3* EmbreeScene::albedo_table() const { return impl_->albedo.data(); }
+EmbreeScene::AlbedoTable EmbreeScene::albedo_table() const {
+  return {impl_->albedo_r.data(), impl_->albedo_g.data(), impl_->albedo_b.data(),
+          static_cast<unsigned>(geometry_count())};
+}
 std::size_t EmbreeScene::geometry_count() const { return impl_->albedo.size() - 1; }
 const Lighting& EmbreeScene::lighting() const { return impl_->lighting; }
 const SceneStats& EmbreeScene::stats() const { return impl_->stats; }

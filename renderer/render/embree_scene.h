@@ -50,9 +50,16 @@ class EmbreeScene {
   EmbreeScene& operator=(EmbreeScene&&) noexcept;
 
   RTCScene handle() const;
-  // Linear RGB albedo by Embree geomID, plus a zero entry at index
-  // geometry_count() (what a miss reads, so lookups need no branch).
-  const glm::vec3* albedo_table() const;
+  // Linear RGB albedo by Embree geomID, one array per channel (so a packet
+  // gathers it with vector loads), plus a zero entry at index miss_entry =
+  // geometry_count() that misses read, so lookups need no branch.
+  struct AlbedoTable {
+    const float* r;
+    const float* g;
+    const float* b;
+    unsigned miss_entry;
+  };
+  AlbedoTable albedo_table() const;
   std::size_t geometry_count() const;
   const Lighting& lighting() const;
   const SceneStats& stats() const;

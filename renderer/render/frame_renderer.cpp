@@ -28,7 +28,7 @@ __attribute__((flatten)) void part_baseline(const FrameContext& c, int x0, int y
 #define PATHCAST_X86_KERNELS 1
 __attribute__((flatten, target("avx2"))) void part_avx2(const FrameContext& c, int x0, int y0, int x1, int y1,
                                                         int tx1, int ty1) {
-  kernel::render_part<kernel::StreamSse2>(c, x0, y0, x1, y1, tx1, ty1);
+  kernel::render_part<kernel::StreamAvx2>(c, x0, y0, x1, y1, tx1, ty1);
 }
 __attribute__((flatten, target("avx512f,avx512vl,avx512bw,avx512dq,avx2"))) void part_avx512(
     const FrameContext& c, int x0, int y0, int x1, int y1, int tx1, int ty1) {
@@ -117,7 +117,6 @@ void render_frame(const EmbreeScene& scene, const path::Pose& pose, const scene:
 
   FrameContext c{scene.handle(),
                  scene.albedo_table(),
-                 static_cast<unsigned>(scene.geometry_count()),
                  scene.lighting(),
                  camera.basis(),
                  settings.integrator,

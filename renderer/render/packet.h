@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "render/camera.h"
+#include "render/embree_scene.h"
 #include "render/sky.h"
 
 namespace pathcast::render::packet {
@@ -64,10 +65,9 @@ inline void fill_constant_fields(RTCRay16& ray) {
 // secondary rays, moved off the surface along the facing normal by an amount
 // that scales with the scene size `extent` and the hit's distance from the
 // world origin (float spacing grows with both).
-// `albedo` is indexed by geomID and has a zero entry at `miss_entry`.
-inline void trace_primary(RTCScene scene, const PinholeCamera::Basis& cam, const glm::vec3* albedo,
-                          unsigned miss_entry, float extent, const Mask& active, const Points& points,
-                          bool origins, Surface& s) {
+inline void trace_primary(RTCScene scene, const PinholeCamera::Basis& cam,
+                          const EmbreeScene::AlbedoTable& albedo, float extent, const Mask& active,
+                          const Points& points, bool origins, Surface& s) {
   alignas(64) RTCRayHit16 rh;
   alignas(64) float inv_length[kLanes];
   const float ox = cam.origin[0], oy = cam.origin[1], oz = cam.origin[2];
@@ -111,10 +111,11 @@ inline void trace_primary(RTCScene scene, const PinholeCamera::Basis& cam, const
     nx *= facing, ny *= facing, nz *= facing;
     s.nx[j] = hit ? nx : 0.0f, s.ny[j] = hit ? ny : 0.0f, s.nz[j] = hit ? nz : 0.0f;
   }
-  for (int j = 0; j < kLanes; ++j) {  // a gather; misses read the table's zero entry
-    const glm::vec3& a = albedo[s.hit.lane[j] ? rh.hit.geomID[j] : miss_entry];
-    s.ar[j] = a.x, s.ag[j] = a.y, s.ab[j] = a.z;
-  }
+  alignas(64) unsigned entry[kLanes];
+  for (int j = 0; j < kLanes; ++j) entry[j] = s.hit.lane[j] ? rh.hit.geomID[j] : albedo.miss_entry;
+  for (int j = 0; j < kLanes; ++j) s.ar[j] = albedo.r[entry[j]];  // gathers
+  for (int j = 0; j < kLanes; ++j) s.ag[j] = albedo.g[entry[j]];
+  for (int j = 0; j < kLanes; ++j) s.ab[j] = albedo.b[entry[j]];
   if (!origins) return;
   constexpr float kOffsetScale = 2e-5f;
   for (int j = 0; j < kLanes; ++j) {

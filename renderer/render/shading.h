@@ -23,8 +23,7 @@ enum Dimension : int { kPixelX = 0, kPixelY = 1, kSkyU = 2, kSkyV = 3 };
 
 struct FrameContext {
   RTCScene scene;
-  const glm::vec3* albedo;  // by geomID, zero at miss_entry
-  unsigned miss_entry;
+  EmbreeScene::AlbedoTable albedo;
   Lighting light;
   PinholeCamera::Basis camera;
   scene::Integrator integrator;
@@ -36,7 +35,7 @@ struct FrameContext {
   Film* film;
 };
 
-// Accumulated beauty of a packet's pixels (set by the first sample).
+// Beauty of a packet's pixels: one sample, or the sum of several.
 struct alignas(64) Beauty {
   float r[kLanes], g[kLanes], b[kLanes];
   float hits[kLanes];
@@ -113,11 +112,9 @@ inline void light_and_occlusion(const FrameContext& c, const Surface& s, int bx,
   }
 }
 
-// Adds one beauty sample of every lane to `beauty` (the first sample sets it):
-// the integrator's value where the ray hit, the sky where it missed.
-inline void shade_sample(const FrameContext& c, const Surface& s, int bx, int by, int sample,
-                         Beauty& beauty) {
-  const bool first = sample == 0;
+// One beauty sample of every lane: the integrator's value where the ray hit,
+// the sky where it missed.
+inline void shade_sample(const FrameContext& c, const Surface& s, int bx, int by, int sample, Beauty& out) {
   alignas(64) float r[kLanes], g[kLanes], b[kLanes];
   switch (c.integrator) {
     case scene::Integrator::Shaded:
@@ -129,7 +126,10 @@ inline void shade_sample(const FrameContext& c, const Surface& s, int bx, int by
           r[j] = s.ar[j] * lr[j], g[j] = s.ag[j] * lg[j], b[j] = s.ab[j] * lb[j];
       } else {
         const float open = c.ao_samples > 0 ? 0.0f : 1.0f;  // no rays: nothing is known to occlude
-        for (int j = 0; j < kLanes; ++j) r[j] = g[j] = b[j] = sky_visible[j] + open;
+        for (int j = 0; j < kLanes; ++j) {
+          const float v = sky_visible[j] + open;
+          r[j] = v, g[j] = v, b[j] = v;
+        }
       }
       break;
     }
@@ -139,9 +139,13 @@ inline void shade_sample(const FrameContext& c, const Surface& s, int bx, int by
       break;
     case scene::Integrator::Depth:
       // A grey ramp: 1 at the camera, 1/2 at a tenth of the scene's size.
-      for (int j = 0; j < kLanes; ++j) r[j] = g[j] = b[j] = 1.0f / (1.0f + s.depth[j] * c.depth_scale);
+      for (int j = 0; j < kLanes; ++j) {
+        const float v = 1.0f / (1.0f + s.depth[j] * c.depth_scale);
+        r[j] = v, g[j] = v, b[j] = v;
+      }
       break;
     case scene::Integrator::Albedo:
+    default:
       for (int j = 0; j < kLanes; ++j) r[j] = s.ar[j], g[j] = s.ag[j], b[j] = s.ab[j];
       break;
   }
@@ -156,11 +160,15 @@ inline void shade_sample(const FrameContext& c, const Surface& s, int bx, int by
     }
   }
   for (int j = 0; j < kLanes; ++j) {
-    const float h = s.hit.lane[j] ? 1.0f : 0.0f;
-    beauty.r[j] = first ? r[j] : beauty.r[j] + r[j];
-    beauty.g[j] = first ? g[j] : beauty.g[j] + g[j];
-    beauty.b[j] = first ? b[j] : beauty.b[j] + b[j];
-    beauty.hits[j] = first ? h : beauty.hits[j] + h;
+    out.r[j] = r[j], out.g[j] = g[j], out.b[j] = b[j];
+    out.hits[j] = s.hit.lane[j] ? 1.0f : 0.0f;
+  }
+}
+
+inline void accumulate(Beauty& sum, const Beauty& more) {
+  for (int j = 0; j < kLanes; ++j) {
+    sum.r[j] += more.r[j], sum.g[j] += more.g[j], sum.b[j] += more.b[j];
+    sum.hits[j] += more.hits[j];
   }
 }
 

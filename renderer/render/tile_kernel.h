@@ -39,6 +39,19 @@ struct StreamSse2 {
 };
 
 #if defined(__x86_64__) && defined(__GNUC__)
+struct StreamAvx2 {
+  __attribute__((target("avx2"))) static void copy(float* dst, const float* src, std::size_t n) {
+    std::size_t i = 0;
+    for (; i < n && (reinterpret_cast<std::uintptr_t>(dst + i) & 15u) != 0; ++i) dst[i] = src[i];
+    for (; i + 4 <= n && (reinterpret_cast<std::uintptr_t>(dst + i) & 31u) != 0; i += 4)
+      _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
+    for (; i + 8 <= n; i += 8) _mm256_stream_ps(dst + i, _mm256_loadu_ps(src + i));
+    for (; i + 4 <= n; i += 4) _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
+    for (; i < n; ++i) dst[i] = src[i];
+  }
+  static void fence() { _mm_sfence(); }
+};
+
 struct StreamAvx512 {
   __attribute__((target("avx512f"))) static void copy(float* dst, const float* src, std::size_t n) {
     std::size_t i = 0;
@@ -76,26 +89,32 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
   static_assert(kStage % 4 == 0, "blocks must tile the stage");
   Mask inside;
   Points centre;
+  if (bx + 4 <= x_end && by + 4 <= y_end) {
+    for (int j = 0; j < kLanes; ++j) inside.lane[j] = -1;
+  } else {  // a block at the tile's right or bottom edge
+    for (int j = 0; j < kLanes; ++j)
+      inside.lane[j] = (lane_x(bx, j) < x_end) & (lane_y(by, j) < y_end) ? -1 : 0;
+  }
   for (int j = 0; j < kLanes; ++j) {
-    const int x = lane_x(bx, j), y = lane_y(by, j);
-    inside.lane[j] = (x < x_end) & (y < y_end) ? -1 : 0;
-    centre.sx[j] = static_cast<float>(x) + 0.5f;
-    centre.sy[j] = static_cast<float>(y) + 0.5f;
+    centre.sx[j] = static_cast<float>(lane_x(bx, j)) + 0.5f;
+    centre.sy[j] = static_cast<float>(lane_y(by, j)) + 0.5f;
   }
   const bool origins = casts_secondary_rays(c.integrator);
   Surface surface;
-  Beauty beauty;
+  Beauty beauty{};  // shade_sample sets every lane, but GCC cannot see it through the integrator switch
   // The pixel-centre ray gives Z, N and albedo (SPEC §7); with spp = 1 it is
   // also the one beauty sample, otherwise it is cast in addition.
-  packet::trace_primary(c.scene, c.camera, c.albedo, c.miss_entry, c.extent, inside, centre,
-                        origins && c.spp == 1, surface);
+  packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, centre, origins && c.spp == 1,
+                        surface);
   for (int j = 0; j < kLanes; ++j) {
     const int i = stage_index(sx, sy, j);
     stage.depth[i] = surface.depth[j];
-    stage.normal[3 * i] = surface.nx[j], stage.normal[3 * i + 1] = surface.ny[j],
-                     stage.normal[3 * i + 2] = surface.nz[j];
-    stage.albedo[3 * i] = surface.ar[j], stage.albedo[3 * i + 1] = surface.ag[j],
-                     stage.albedo[3 * i + 2] = surface.ab[j];
+    stage.normal[3 * i] = surface.nx[j];
+    stage.normal[3 * i + 1] = surface.ny[j];
+    stage.normal[3 * i + 2] = surface.nz[j];
+    stage.albedo[3 * i] = surface.ar[j];
+    stage.albedo[3 * i + 1] = surface.ag[j];
+    stage.albedo[3 * i + 2] = surface.ab[j];
   }
   if (c.spp == 1) {
     shade_sample(c, surface, bx, by, 0, beauty);
@@ -114,9 +133,14 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
         points.sx[j] = static_cast<float>(lane_x(bx, j)) + unit_float(ux ^ shift_x[j]);
         points.sy[j] = static_cast<float>(lane_y(by, j)) + unit_float(uy ^ shift_y[j]);
       }
-      packet::trace_primary(c.scene, c.camera, c.albedo, c.miss_entry, c.extent, inside, points, origins,
-                            surface);
-      shade_sample(c, surface, bx, by, sample, beauty);
+      packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, points, origins, surface);
+      if (sample == 0) {
+        shade_sample(c, surface, bx, by, sample, beauty);
+      } else {
+        Beauty more;
+        shade_sample(c, surface, bx, by, sample, more);
+        accumulate(beauty, more);
+      }
     }
   }
   const float inv = 1.0f / static_cast<float>(c.spp);

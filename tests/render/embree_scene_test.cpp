@@ -31,7 +31,9 @@ TEST(EmbreeScene, ReportsCountsBoundsAndMemory) {
   EXPECT_GE(st.peak_memory_bytes, st.memory_bytes);
   EXPECT_GE(st.build_seconds, 0.0);
   EXPECT_EQ(scene.geometry_count(), 3u);
-  EXPECT_FLOAT_EQ(scene.albedo_table()[2].x, 1.0f);
+  EXPECT_FLOAT_EQ(scene.albedo_table().r[2], 1.0f);
+  EXPECT_EQ(scene.albedo_table().miss_entry, 3u);
+  EXPECT_EQ(scene.albedo_table().g[3], 0.0f);
 }
 
 TEST(EmbreeScene, BuildsTheAtriumFromADescription) {
