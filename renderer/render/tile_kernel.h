@@ -77,10 +77,35 @@ struct Stage {
   alignas(64) float albedo[3 * kStage * kStage];
 };
 
-// Stage index of lane j of the block staged at (sx, sy). A block always fits
-// in the stage (sx, sy are multiples of 4 below kStage), so all 16 lanes are
-// written with fixed-size loops; lanes outside the image are never copied out.
-inline int stage_index(int sx, int sy, int j) { return (sy + (j >> 2)) * kStage + sx + (j & 3); }
+// Block writes to the stage, at (sx, sy). A block always fits in the stage
+// (sx, sy are multiples of 4 below kStage), so all 16 lanes are written, row
+// by row with fixed-size loops the compiler turns into shuffles and vector
+// stores; lanes outside the image are never copied out.
+inline void write_aovs(const Surface& s, Stage& stage, int sx, int sy) {
+  for (int r = 0; r < 4; ++r) {
+    const int i = (sy + r) * kStage + sx;
+    float* z = &stage.depth[i];
+    float* n = &stage.normal[3 * i];
+    float* a = &stage.albedo[3 * i];
+    for (int col = 0; col < 4; ++col) {
+      const int j = 4 * r + col;
+      z[col] = s.depth[j];
+      n[3 * col] = s.nx[j], n[3 * col + 1] = s.ny[j], n[3 * col + 2] = s.nz[j];
+      a[3 * col] = s.ar[j], a[3 * col + 1] = s.ag[j], a[3 * col + 2] = s.ab[j];
+    }
+  }
+}
+
+inline void write_beauty(const Beauty& b, float scale, Stage& stage, int sx, int sy) {
+  for (int r = 0; r < 4; ++r) {
+    float* p = &stage.rgba[4 * ((sy + r) * kStage + sx)];
+    for (int col = 0; col < 4; ++col) {
+      const int j = 4 * r + col;
+      p[4 * col] = b.r[j] * scale, p[4 * col + 1] = b.g[j] * scale;
+      p[4 * col + 2] = b.b[j] * scale, p[4 * col + 3] = b.hits[j] * scale;
+    }
+  }
+}
 
 // One 4×4 block whose top-left pixel is (bx, by), staged at (sx, sy); lanes
 // outside [x_end, y_end) are inactive.
@@ -106,16 +131,7 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
   // also the one beauty sample, otherwise it is cast in addition.
   packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, centre, origins && c.spp == 1,
                         surface);
-  for (int j = 0; j < kLanes; ++j) {
-    const int i = stage_index(sx, sy, j);
-    stage.depth[i] = surface.depth[j];
-    stage.normal[3 * i] = surface.nx[j];
-    stage.normal[3 * i + 1] = surface.ny[j];
-    stage.normal[3 * i + 2] = surface.nz[j];
-    stage.albedo[3 * i] = surface.ar[j];
-    stage.albedo[3 * i + 1] = surface.ag[j];
-    stage.albedo[3 * i + 2] = surface.ab[j];
-  }
+  write_aovs(surface, stage, sx, sy);
   if (c.spp == 1) {
     shade_sample(c, surface, bx, by, 0, beauty);
   } else {
@@ -143,11 +159,7 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
       }
     }
   }
-  const float inv = 1.0f / static_cast<float>(c.spp);
-  for (int j = 0; j < kLanes; ++j) {
-    float* p = &stage.rgba[4 * stage_index(sx, sy, j)];
-    p[0] = beauty.r[j] * inv, p[1] = beauty.g[j] * inv, p[2] = beauty.b[j] * inv, p[3] = beauty.hits[j] * inv;
-  }
+  write_beauty(beauty, 1.0f / static_cast<float>(c.spp), stage, sx, sy);
 }
 
 // Renders the pixels [x0, x1) × [y0, y1) of a tile, at most kStage on a side,
