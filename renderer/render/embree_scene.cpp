@@ -32,7 +32,7 @@ struct EmbreeScene::Impl {
   double extent = 1.0;
 
   // Filled by Embree's callbacks, possibly from its worker threads.
-  std::mutex error_mutex;
+  mutable std::mutex error_mutex;
   std::string first_error;
   std::atomic<std::int64_t> memory{0};
   std::atomic<std::int64_t> peak{0};
@@ -59,7 +59,7 @@ struct EmbreeScene::Impl {
   }
 
   // Turns a recorded device error (or one rtcGetDeviceError reports) into Error(Internal).
-  void check(const char* step) {
+  void check(const char* step) const {
     std::string message;
     {
       std::lock_guard lock(error_mutex);
@@ -200,5 +200,6 @@ std::size_t EmbreeScene::geometry_count() const { return impl_->albedo.size() - 
 const Lighting& EmbreeScene::lighting() const { return impl_->lighting; }
 const SceneStats& EmbreeScene::stats() const { return impl_->stats; }
 double EmbreeScene::extent() const { return impl_->extent; }
+void EmbreeScene::check_device(const char* step) const { impl_->check(step); }
 
 }  // namespace pathcast::render

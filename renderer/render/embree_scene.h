@@ -65,6 +65,9 @@ class EmbreeScene {
   const SceneStats& stats() const;
   // Length of the bounds diagonal (1 for an empty scene): the scene's scale.
   double extent() const;
+  // Throws Error(Internal) if Embree has reported an error since the build
+  // (render_frame calls it after each frame).
+  void check_device(const char* step) const;
 
  private:
   struct Impl;

@@ -141,6 +141,7 @@ void render_frame(const EmbreeScene& scene, const path::Pose& pose, const scene:
       for (int px = x0; px < x1; px += kStage)
         render_part(c, px, py, std::min(px + kStage, x1), std::min(py + kStage, y1), x1, y1);
   });
+  scene.check_device("rendering a frame");
 }
 
 }  // namespace pathcast::render
