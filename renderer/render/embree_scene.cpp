@@ -25,13 +25,14 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 struct EmbreeScene::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  std::vector<glm::vec3> albedo;
+  std::vector<glm::vec3> albedo;  // while building; then split into channels
+  std::vector<float> albedo_r, albedo_g, albedo_b;
   Lighting lighting;
   SceneStats stats;
   double extent = 1.0;
 
   // Filled by Embree's callbacks, possibly from its worker threads.
-  std::mutex error_mutex;
+  mutable std::mutex error_mutex;
   std::string first_error;
   std::atomic<std::int64_t> memory{0};
   std::atomic<std::int64_t> peak{0};
@@ -58,7 +59,7 @@ struct EmbreeScene::Impl {
   }
 
   // Turns a recorded device error (or one rtcGetDeviceError reports) into Error(Internal).
-  void check(const char* step) {
+  void check(const char* step) const {
     std::string message;
     {
       std::lock_guard lock(error_mutex);
@@ -146,6 +147,11 @@ struct EmbreeScene::Impl {
     check("building the scene");
     const std::size_t geometries = albedo.size();
     albedo.emplace_back(0.0f);  // the miss entry
+    for (const glm::vec3& a : albedo) {
+      albedo_r.push_back(a.x);
+      albedo_g.push_back(a.y);
+      albedo_b.push_back(a.z);
+    }
     stats.build_seconds = seconds_since(start);
     stats.geometries = geometries;
     stats.degenerate_dropped = geometry.degenerate_dropped;
@@ -186,10 +192,14 @@ EmbreeScene::EmbreeScene(EmbreeScene&&) noexcept = default;
 EmbreeScene& EmbreeScene::operator=(EmbreeScene&&) noexcept = default;
 
 RTCScene EmbreeScene::handle() const { return impl_->scene; }
-const glm::vec3* EmbreeScene::albedo_table() const { return impl_->albedo.data(); }
+EmbreeScene::AlbedoTable EmbreeScene::albedo_table() const {
+  return {impl_->albedo_r.data(), impl_->albedo_g.data(), impl_->albedo_b.data(),
+          static_cast<unsigned>(geometry_count())};
+}
 std::size_t EmbreeScene::geometry_count() const { return impl_->albedo.size() - 1; }
 const Lighting& EmbreeScene::lighting() const { return impl_->lighting; }
 const SceneStats& EmbreeScene::stats() const { return impl_->stats; }
 double EmbreeScene::extent() const { return impl_->extent; }
+void EmbreeScene::check_device(const char* step) const { impl_->check(step); }
 
 }  // namespace pathcast::render

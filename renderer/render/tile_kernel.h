@@ -39,6 +39,19 @@ struct StreamSse2 {
 };
 
 #if defined(__x86_64__) && defined(__GNUC__)
+struct StreamAvx2 {
+  __attribute__((target("avx2"))) static void copy(float* dst, const float* src, std::size_t n) {
+    std::size_t i = 0;
+    for (; i < n && (reinterpret_cast<std::uintptr_t>(dst + i) & 15u) != 0; ++i) dst[i] = src[i];
+    for (; i + 4 <= n && (reinterpret_cast<std::uintptr_t>(dst + i) & 31u) != 0; i += 4)
+      _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
+    for (; i + 8 <= n; i += 8) _mm256_stream_ps(dst + i, _mm256_loadu_ps(src + i));
+    for (; i + 4 <= n; i += 4) _mm_stream_ps(dst + i, _mm_loadu_ps(src + i));
+    for (; i < n; ++i) dst[i] = src[i];
+  }
+  static void fence() { _mm_sfence(); }
+};
+
 struct StreamAvx512 {
   __attribute__((target("avx512f"))) static void copy(float* dst, const float* src, std::size_t n) {
     std::size_t i = 0;
@@ -64,10 +77,35 @@ struct Stage {
   alignas(64) float albedo[3 * kStage * kStage];
 };
 
-// Stage index of lane j of the block staged at (sx, sy). A block always fits
-// in the stage (sx, sy are multiples of 4 below kStage), so all 16 lanes are
-// written with fixed-size loops; lanes outside the image are never copied out.
-inline int stage_index(int sx, int sy, int j) { return (sy + (j >> 2)) * kStage + sx + (j & 3); }
+// Block writes to the stage, at (sx, sy). A block always fits in the stage
+// (sx, sy are multiples of 4 below kStage), so all 16 lanes are written, row
+// by row with fixed-size loops the compiler turns into shuffles and vector
+// stores; lanes outside the image are never copied out.
+inline void write_aovs(const Surface& s, Stage& stage, int sx, int sy) {
+  for (int r = 0; r < 4; ++r) {
+    const int i = (sy + r) * kStage + sx;
+    float* z = &stage.depth[i];
+    float* n = &stage.normal[3 * i];
+    float* a = &stage.albedo[3 * i];
+    for (int col = 0; col < 4; ++col) {
+      const int j = 4 * r + col;
+      z[col] = s.depth[j];
+      n[3 * col] = s.nx[j], n[3 * col + 1] = s.ny[j], n[3 * col + 2] = s.nz[j];
+      a[3 * col] = s.ar[j], a[3 * col + 1] = s.ag[j], a[3 * col + 2] = s.ab[j];
+    }
+  }
+}
+
+inline void write_beauty(const Beauty& b, float scale, Stage& stage, int sx, int sy) {
+  for (int r = 0; r < 4; ++r) {
+    float* p = &stage.rgba[4 * ((sy + r) * kStage + sx)];
+    for (int col = 0; col < 4; ++col) {
+      const int j = 4 * r + col;
+      p[4 * col] = b.r[j] * scale, p[4 * col + 1] = b.g[j] * scale;
+      p[4 * col + 2] = b.b[j] * scale, p[4 * col + 3] = b.hits[j] * scale;
+    }
+  }
+}
 
 // One 4×4 block whose top-left pixel is (bx, by), staged at (sx, sy); lanes
 // outside [x_end, y_end) are inactive.
@@ -76,27 +114,24 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
   static_assert(kStage % 4 == 0, "blocks must tile the stage");
   Mask inside;
   Points centre;
+  if (bx + 4 <= x_end && by + 4 <= y_end) {
+    for (int j = 0; j < kLanes; ++j) inside.lane[j] = -1;
+  } else {  // a block at the tile's right or bottom edge
+    for (int j = 0; j < kLanes; ++j)
+      inside.lane[j] = (lane_x(bx, j) < x_end) & (lane_y(by, j) < y_end) ? -1 : 0;
+  }
   for (int j = 0; j < kLanes; ++j) {
-    const int x = lane_x(bx, j), y = lane_y(by, j);
-    inside.lane[j] = (x < x_end) & (y < y_end) ? -1 : 0;
-    centre.sx[j] = static_cast<float>(x) + 0.5f;
-    centre.sy[j] = static_cast<float>(y) + 0.5f;
+    centre.sx[j] = static_cast<float>(lane_x(bx, j)) + 0.5f;
+    centre.sy[j] = static_cast<float>(lane_y(by, j)) + 0.5f;
   }
   const bool origins = casts_secondary_rays(c.integrator);
   Surface surface;
-  Beauty beauty;
+  Beauty beauty{};  // shade_sample sets every lane, but GCC cannot see it through the integrator switch
   // The pixel-centre ray gives Z, N and albedo (SPEC §7); with spp = 1 it is
   // also the one beauty sample, otherwise it is cast in addition.
-  packet::trace_primary(c.scene, c.camera, c.albedo, c.miss_entry, c.extent, inside, centre,
-                        origins && c.spp == 1, surface);
-  for (int j = 0; j < kLanes; ++j) {
-    const int i = stage_index(sx, sy, j);
-    stage.depth[i] = surface.depth[j];
-    stage.normal[3 * i] = surface.nx[j], stage.normal[3 * i + 1] = surface.ny[j],
-                     stage.normal[3 * i + 2] = surface.nz[j];
-    stage.albedo[3 * i] = surface.ar[j], stage.albedo[3 * i + 1] = surface.ag[j],
-                     stage.albedo[3 * i + 2] = surface.ab[j];
-  }
+  packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, centre, origins && c.spp == 1,
+                        surface);
+  write_aovs(surface, stage, sx, sy);
   if (c.spp == 1) {
     shade_sample(c, surface, bx, by, 0, beauty);
   } else {
@@ -114,16 +149,17 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
         points.sx[j] = static_cast<float>(lane_x(bx, j)) + unit_float(ux ^ shift_x[j]);
         points.sy[j] = static_cast<float>(lane_y(by, j)) + unit_float(uy ^ shift_y[j]);
       }
-      packet::trace_primary(c.scene, c.camera, c.albedo, c.miss_entry, c.extent, inside, points, origins,
-                            surface);
-      shade_sample(c, surface, bx, by, sample, beauty);
+      packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, points, origins, surface);
+      if (sample == 0) {
+        shade_sample(c, surface, bx, by, sample, beauty);
+      } else {
+        Beauty more;
+        shade_sample(c, surface, bx, by, sample, more);
+        accumulate(beauty, more);
+      }
     }
   }
-  const float inv = 1.0f / static_cast<float>(c.spp);
-  for (int j = 0; j < kLanes; ++j) {
-    float* p = &stage.rgba[4 * stage_index(sx, sy, j)];
-    p[0] = beauty.r[j] * inv, p[1] = beauty.g[j] * inv, p[2] = beauty.b[j] * inv, p[3] = beauty.hits[j] * inv;
-  }
+  write_beauty(beauty, 1.0f / static_cast<float>(c.spp), stage, sx, sy);
 }
 
 // Renders the pixels [x0, x1) × [y0, y1) of a tile, at most kStage on a side,
