@@ -3,8 +3,9 @@
 namespace pathcast::app {
 
 void register_commands(CLI::App& cli, std::vector<Command>& out) {
-  (void)cli;
-  (void)out;
+  out.push_back(add_demo_command(cli));
+  out.push_back(add_render_command(cli));
+  out.push_back(add_info_command(cli));
 }
 
 }  // namespace pathcast::app

@@ -12,5 +12,8 @@ void register_commands(CLI::App& cli, std::vector<Command>& out);
 // One per subcommand file (app/cmd_*.cpp).
 Command add_sample_command(CLI::App& cli);
 Command add_metrics_command(CLI::App& cli);
+Command add_render_command(CLI::App& cli);
+Command add_info_command(CLI::App& cli);
+Command add_demo_command(CLI::App& cli);
 
 }  // namespace pathcast::app

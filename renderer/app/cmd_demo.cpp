@@ -1,0 +1,106 @@
+// pathcast demo [-o DIR]: the README's first command. The embedded atrium
+// and flythrough (demo_assets.h) rendered as DIR/frame_####.png and encoded
+// to DIR/demo.mp4 — no input files, well under a minute on two cores at the
+// default 640×360 (SPEC §8).
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <tbb/global_control.h>
+
+#include "app/commands.h"
+#include "app/demo_assets.h"
+#include "app/interrupt.h"
+#include "app/render_job.h"
+#include "base/error.h"
+#include "io/diagnostics.h"
+#include "io/path_loader.h"
+#include "io/scene_loader.h"
+
+namespace pathcast::app {
+
+namespace {
+
+struct DemoOptions {
+  std::string dir = "out/demo";
+  int width = 640, height = 360, threads = 0;
+  bool quiet = false;
+  CLI::Option* threads_opt = nullptr;
+};
+
+int run_demo(const DemoOptions& o) {
+  if (o.width < 2 || o.width > io::kMaxImageSide || o.height < 2 || o.height > io::kMaxImageSide)
+    throw_usage_error("--width/--height: expected 2 to " + std::to_string(io::kMaxImageSide) + " pixels, found " +
+                      std::to_string(o.width) + "x" + std::to_string(o.height));
+  if (o.threads_opt->count() && o.threads < 1)
+    throw_usage_error("--threads: expected a number of threads >= 1, found " + std::to_string(o.threads));
+
+  // The embedded files are checked by the same loaders as any user file.
+  io::Diagnostics diagnostics;
+  const scene::SceneDescription description =
+      io::parse_scene(demo_scene_yaml(), kDemoSceneName, diagnostics);
+  const path::PathSpec spec = io::parse_camera_path(demo_path_yaml(), kDemoPathName, diagnostics);
+  diagnostics.print(stderr);
+  const path::CameraPath camera(spec);
+
+  scene::RenderSettings settings = description.render;
+  settings.width = o.width;
+  settings.height = o.height;
+  const std::filesystem::path dir(o.dir);
+  // The demo always renders afresh: a run at another size must not reuse old frames.
+  RenderRequest request{camera,
+                        settings,
+                        all_frames(camera),
+                        io::OutputPattern((dir / "frame_####.png").string()),
+                        /*force=*/true,
+                        dir / "demo.mp4",
+                        o.quiet ? ProgressMode::Quiet : ProgressMode::Auto};
+  check_outputs_writable(request);
+  const StopOnSignals stop;
+  remove_stale_temporaries(request);
+
+  std::optional<tbb::global_control> limit;
+  if (o.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(o.threads));
+  if (!o.quiet)
+    std::fprintf(stderr, "pathcast demo: %s with %s, %d frames at %dx%d into %s\n", kDemoSceneName, kDemoPathName,
+                 camera.frame_count(), o.width, o.height, dir.c_str());
+  const render::EmbreeScene scene(description);
+  const JobResult result = render_frames(scene, request, plan_frames(request));
+  if (result.stop_signal != 0) {
+    remove_stale_temporaries(request);
+    std::fprintf(stderr, "pathcast demo: interrupted after %d frames\n", result.rendered);
+    return StopOnSignals::exit_status(result.stop_signal);
+  }
+  encode_job_video(request);
+
+  // The Slerp-vs-Squad comparison of the same path (issue 4) is added here:
+  // it renders the other orientation method(s) on the same `scene` (built
+  // once) and composes DIR/compare.mp4.
+
+  if (!o.quiet)
+    std::fprintf(stderr, "pathcast demo: %d frames in %.1fs (render %.1fs); video %s\n", result.rendered,
+                 result.seconds, result.render_seconds, request.video->c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command add_demo_command(CLI::App& cli) {
+  auto o = std::make_shared<DemoOptions>();
+  CLI::App* sub = cli.add_subcommand(
+      "demo", "Render the built-in atrium flythrough: PNG frames and an MP4 video, no input files needed");
+  sub->add_option("-o,--output", o->dir, "output directory (default out/demo)");
+  sub->add_option("--width", o->width, "image width in pixels (default 640)");
+  sub->add_option("--height", o->height, "image height in pixels (default 360)");
+  o->threads_opt = sub->add_option("--threads", o->threads, "ray-casting threads (default: all cores)");
+  sub->add_flag("--quiet,-q", o->quiet, "no progress output");
+  sub->footer(
+      "Writes DIR/frame_0000.png ... and DIR/demo.mp4. The scene and path are the same as\n"
+      "scenes/atrium.yaml and paths/atrium.yaml: render them yourself with, e.g.,\n"
+      "  pathcast render scenes/atrium.yaml paths/atrium.yaml -o out/atrium/frame_####.exr --png\n");
+  return {sub, [o] { return run_demo(*o); }};
+}
+
+}  // namespace pathcast::app

@@ -1,0 +1,81 @@
+// pathcast info SCENE: what a scene builds into — triangles, spheres,
+// bounds, how long the geometry and the BVH take to build, and Embree's
+// memory (SPEC §8). Builds the scene exactly as `render` does, so it also
+// checks a scene (meshes included) without rendering anything.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "app/commands.h"
+#include "io/diagnostics.h"
+#include "io/scene_loader.h"
+#include "render/embree_scene.h"
+
+namespace pathcast::app {
+
+namespace {
+
+struct InfoOptions {
+  std::string scene;
+};
+
+// 1234567 -> "1,234,567"
+std::string grouped(std::size_t n) {
+  std::string digits = std::to_string(n), out;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return out;
+}
+
+std::string mib(std::int64_t bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f MiB", static_cast<double>(bytes) / (1024.0 * 1024.0));
+  return buf;
+}
+
+int run_info(const InfoOptions& o) {
+  io::Diagnostics diagnostics;
+  const scene::SceneDescription description = io::load_scene(o.scene, diagnostics);
+  diagnostics.print(stderr);
+  const render::EmbreeScene scene(description);
+  const render::SceneStats& s = scene.stats();
+  const scene::RenderSettings& r = description.render;
+
+  std::printf("scene        %s\n", o.scene.c_str());
+  std::printf("objects      %zu\n", description.objects.size());
+  std::printf("triangles    %s\n", grouped(s.triangles).c_str());
+  std::printf("vertices     %s\n", grouped(s.vertices).c_str());
+  std::printf("spheres      %zu\n", s.spheres);
+  std::printf("geometries   %zu\n", s.geometries);
+  if (s.degenerate_dropped > 0) std::printf("dropped      %zu degenerate triangles\n", s.degenerate_dropped);
+  if (s.empty) {
+    std::printf("bounds       (empty scene: sky only)\n");
+  } else {
+    const glm::dvec3 size = s.bounds_max - s.bounds_min;
+    std::printf("bounds       min [%.4g, %.4g, %.4g]  max [%.4g, %.4g, %.4g]  size %.4g x %.4g x %.4g\n",
+                s.bounds_min.x, s.bounds_min.y, s.bounds_min.z, s.bounds_max.x, s.bounds_max.y, s.bounds_max.z,
+                size.x, size.y, size.z);
+  }
+  std::printf("geometry     %.3f s (mesh import, generators, transforms)\n", s.geometry_seconds);
+  std::printf("bvh build    %.3f s\n", s.build_seconds);
+  std::printf("memory       %s (Embree, after the build; peak %s)\n", mib(s.memory_bytes).c_str(),
+              mib(s.peak_memory_bytes).c_str());
+  std::printf("render       %dx%d, spp %d, %s, ao_samples %d\n", r.width, r.height, r.spp,
+              std::string(scene::to_string(r.integrator)).c_str(), r.ao_samples);
+  return 0;
+}
+
+}  // namespace
+
+Command add_info_command(CLI::App& cli) {
+  auto o = std::make_shared<InfoOptions>();
+  CLI::App* sub =
+      cli.add_subcommand("info", "Build a scene and print its triangles, bounds, BVH build time and memory");
+  sub->add_option("SCENE", o->scene, "scene file (YAML; see scenes/*.yaml)")->required();
+  sub->footer("Exit status: 0 ok, 65 bad scene data (meshes included), 66 scene or mesh file missing.\n");
+  return {sub, [o] { return run_info(*o); }};
+}
+
+}  // namespace pathcast::app

@@ -1,0 +1,154 @@
+// pathcast render SCENE PATH -o PATTERN: every frame of a camera path ray
+// cast on a scene and written as EXR and/or PNG, optionally encoded to a
+// video (SPEC §7, §8).
+//
+// Everything a user can get wrong is checked before anything expensive
+// happens or any file is written: the command line (64), the path and scene
+// files (65/66), the output pattern and the frame selection (64), the output
+// directories (73). Then the Embree scene is built once and the frames are
+// rendered in order (render_job.h). Resume is the default.
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <tbb/global_control.h>
+
+#include "app/commands.h"
+#include "app/frame_selection.h"
+#include "app/interrupt.h"
+#include "app/render_job.h"
+#include "app/render_options.h"
+#include "base/error.h"
+#include "io/diagnostics.h"
+#include "io/path_loader.h"
+#include "io/scene_loader.h"
+
+namespace pathcast::app {
+
+namespace {
+
+struct RenderCommandOptions {
+  std::string scene, path, output;
+  RenderOptions r;
+  CLI::Option* output_opt = nullptr;
+};
+
+// The camera path with the methods asked for on the command line.
+path::CameraPath make_camera(const path::PathSpec& spec, const std::string& file,
+                             std::optional<path::OrientationMethod> orientation,
+                             std::optional<path::PositionMethod> position) {
+  if (position == path::PositionMethod::Lagrange && spec.loop)
+    throw_usage_error("--position lagrange cannot close a loop (it is one polynomial through all keys); " + file +
+                      " has 'loop: true'");
+  return path::CameraPath(spec, orientation.value_or(spec.orientation), position.value_or(spec.position));
+}
+
+int run_render(const RenderCommandOptions& o) {
+  const RenderOptions& r = o.r;
+  // 1. The command line alone (exit 64), before any file is read.
+  const int threads = threads_option(r);
+  const auto orientation = orientation_option(r);
+  const auto position = position_option(r);
+  const bool has_output = o.output_opt->count() > 0;
+  if (r.no_output && has_output) throw_usage_error("-o and --no-output: give one (--no-output writes nothing)");
+  if (!r.no_output && !has_output)
+    throw_usage_error("missing -o PATTERN (e.g. -o out/frame_####.exr), or --no-output to discard the frames");
+  if (r.no_output && (r.png || r.exr)) throw_usage_error("--png/--exr add output files; --no-output writes none");
+  if (r.no_output && !r.video.empty()) throw_usage_error("--video encodes the frame files; --no-output writes none");
+  std::optional<io::OutputPattern> pattern;
+  if (!r.no_output) pattern.emplace(o.output, r.png, r.exr);
+
+  // 2. The input files (65, 66).
+  io::Diagnostics diagnostics;
+  const scene::SceneDescription description = io::load_scene(o.scene, diagnostics);
+  const path::PathSpec spec = io::load_camera_path(o.path, diagnostics);
+  diagnostics.print(stderr);
+  const path::CameraPath camera = make_camera(spec, o.path, orientation, position);
+  const scene::RenderSettings settings = apply_image_options(r, description.render);
+
+  // 3. Which frames, into which files (64, 73).
+  const FrameSelection selection =
+      select_frames(frames_option(r), shard_option(r), scheduler_environment(), camera.frame_count());
+  if (pattern) pattern->check_frame_count(selection.frames.size());
+  if (!r.video.empty()) {
+    if (selection.shard.count > 1)
+      throw_usage_error("--video encodes every frame of the path, but this run renders shard " +
+                        std::to_string(selection.shard.index) + "/" + std::to_string(selection.shard.count) +
+                        " (from " + selection.shard.source +
+                        "); render the shards without --video, then run once more with --video (complete frames "
+                        "are skipped)");
+    if (static_cast<int>(selection.frames.size()) != camera.frame_count())
+      throw_usage_error("--video encodes every frame of the path, but --frames selects " +
+                        std::to_string(selection.frames.size()) + " of its " +
+                        std::to_string(camera.frame_count()) + " frames");
+  }
+  RenderRequest request{camera, settings, selection.frames, pattern, r.force,
+                        r.video.empty() ? std::nullopt : std::optional<std::filesystem::path>(r.video),
+                        r.quiet ? ProgressMode::Quiet : ProgressMode::Auto};
+  check_outputs_writable(request);
+
+  // 4. Resume: skip what is complete, clean what an interrupted run left.
+  const StopOnSignals stop;
+  const FramePlan plan = plan_frames(request);
+  remove_stale_temporaries(request);
+  if (!r.quiet && !plan.complete.empty())
+    std::fprintf(stderr, "pathcast: %zu of %zu frames already complete, skipped (--force re-renders them)\n",
+                 plan.complete.size(), request.frames.size());
+
+  // 5. The scene, built once, and the frames.
+  JobResult result;
+  if (!plan.to_render.empty()) {
+    std::optional<tbb::global_control> limit;
+    if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+    const render::EmbreeScene scene(description);
+    if (scene.stats().degenerate_dropped > 0)
+      std::fprintf(stderr, "pathcast: %s: warning: dropped %zu degenerate (zero-area) triangles\n", o.scene.c_str(),
+                   scene.stats().degenerate_dropped);
+    result = render_frames(scene, request, plan);
+  }
+  if (result.stop_signal != 0 || StopOnSignals::requested() != 0) {
+    const int sig = result.stop_signal != 0 ? result.stop_signal : StopOnSignals::requested();
+    remove_stale_temporaries(request);
+    std::fprintf(stderr,
+                 "pathcast: interrupted: %d of %zu frames rendered; run the same command again to resume\n",
+                 result.rendered, plan.to_render.size());
+    return StopOnSignals::exit_status(sig);
+  }
+  encode_job_video(request);
+  if (!r.quiet)
+    std::fprintf(stderr, "pathcast: rendered %d frame%s in %.2fs%s%s\n", result.rendered,
+                 result.rendered == 1 ? "" : "s", result.seconds, request.video ? ", video " : "",
+                 request.video ? request.video->c_str() : "");
+  return 0;
+}
+
+}  // namespace
+
+Command add_render_command(CLI::App& cli) {
+  auto o = std::make_shared<RenderCommandOptions>();
+  CLI::App* sub = cli.add_subcommand("render", "Render the frames of a camera path through a scene (EXR/PNG, video)");
+  sub->add_option("SCENE", o->scene, "scene file (YAML; see scenes/*.yaml)")->required();
+  sub->add_option("PATH", o->path, "camera path file (YAML; see paths/*.yaml)")->required();
+  o->output_opt = sub->add_option("-o,--output", o->output,
+                                  "output pattern, e.g. out/frame_####.exr (# = one digit of the frame number; "
+                                  "%04d also works; the extension picks EXR or PNG)");
+  add_image_options(*sub, o->r);
+  add_frame_options(*sub, o->r);
+  sub->add_option("--video", o->r.video, "also encode every frame into this video (H.264 MP4, via ffmpeg)");
+  sub->footer(
+      "Frames are numbered from 0 (frame k shows time t0 + k/fps). A frame whose files all exist is\n"
+      "complete and skipped, so an interrupted run resumes where it stopped; --force re-renders.\n"
+      "SIGINT/SIGTERM stop after the current frame (exit 130/143).\n"
+      "\n"
+      "Examples:\n"
+      "  pathcast render scenes/atrium.yaml paths/atrium.yaml -o out/atrium/frame_####.png --video out/atrium.mp4\n"
+      "  pathcast render scenes/primitives.yaml paths/orbit.yaml -o out/orbit/frame_####.exr --png --frames 0-9\n"
+      "  pathcast render scenes/bunny.yaml paths/orbit.yaml -o out/f_####.exr --shard 0/4   (one of 4 machines)\n"
+      "\n"
+      "Exit status: 0 ok, 64 bad command line, 65 bad scene/path data, 66 input file missing,\n"
+      "73 output cannot be written, 130/143 interrupted.\n");
+  return {sub, [o] { return run_render(*o); }};
+}
+
+}  // namespace pathcast::app

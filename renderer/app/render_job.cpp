@@ -1,0 +1,149 @@
+#include "app/render_job.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <numeric>
+#include <set>
+#include <system_error>
+
+#include "app/interrupt.h"
+#include "app/version.h"
+#include "base/error.h"
+#include "io/atomic_file.h"
+#include "io/frame_writer.h"
+#include "io/video.h"
+#include "io/write_queue.h"
+#include "render/frame_renderer.h"
+
+namespace pathcast::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Frames in flight between the renderer and the writers: enough to keep
+// both busy, few enough that memory stays a handful of films.
+constexpr std::size_t kQueueCapacity = 3;
+constexpr int kWriterThreads = 2;
+
+// The deepest ancestor of `dir` that exists (dir itself if it does).
+fs::path existing_ancestor(fs::path dir) {
+  std::error_code ec;
+  while (!dir.empty() && !fs::exists(fs::symlink_status(dir, ec)) && dir.has_relative_path())
+    dir = dir.parent_path();
+  return dir.empty() ? fs::path(".") : dir;
+}
+
+// Whether `dir` could be created (if missing) and written, without creating it.
+void check_directory(const fs::path& dir_in, const std::string& what) {
+  const fs::path dir = dir_in.empty() ? fs::path(".") : dir_in;
+  const fs::path base = existing_ancestor(dir);
+  std::error_code ec;
+  const auto status = fs::status(base, ec);
+  auto fail = [&](const std::string& why) {
+    throw Error(ExitCode::CantCreate, "cannot write " + what + " into " + dir.string() + ": " + why);
+  };
+  if (!fs::exists(status)) fail(base.string() + " is a broken link");
+  if (!fs::is_directory(status))
+    fail(base.string() + " is " + (fs::is_regular_file(status) ? "a file" : "not a directory") +
+         ", expected a directory");
+  if (::access(base.c_str(), W_OK | X_OK) != 0)
+    fail(base == dir ? std::string(std::strerror(errno))
+                     : "cannot create it in " + base.string() + ": " + std::strerror(errno));
+}
+
+}  // namespace
+
+std::vector<int> all_frames(const path::CameraPath& camera) {
+  std::vector<int> frames(static_cast<std::size_t>(camera.frame_count()));
+  std::iota(frames.begin(), frames.end(), 0);
+  return frames;
+}
+
+void check_outputs_writable(const RenderRequest& request) {
+  if (request.output) {
+    std::set<fs::path> dirs;  // a pattern may put its placeholder in a directory name
+    for (int k : request.frames)
+      for (const io::OutputTarget& t : request.output->targets(k)) dirs.insert(t.path.parent_path());
+    for (const fs::path& d : dirs) check_directory(d, "frames");
+    for (int k : request.frames)
+      for (const io::OutputTarget& t : request.output->targets(k)) {
+        std::error_code ec;
+        if (fs::is_directory(t.path, ec))
+          throw Error(ExitCode::CantCreate,
+                      "cannot write frame " + std::to_string(k) + " to " + t.path.string() + ": it is a directory");
+      }
+  }
+  if (request.video) {
+    check_directory(request.video->parent_path(), "the video");
+    std::error_code ec;
+    if (fs::is_directory(*request.video, ec))
+      throw Error(ExitCode::CantCreate, "cannot write the video to " + request.video->string() + ": it is a directory");
+  }
+}
+
+FramePlan plan_frames(const RenderRequest& request) {
+  FramePlan plan;
+  for (int k : request.frames) {
+    bool complete = request.output && !request.force;
+    if (complete)
+      for (const io::OutputTarget& t : request.output->targets(k)) complete = complete && io::final_exists(t.path);
+    (complete ? plan.complete : plan.to_render).push_back(k);
+  }
+  return plan;
+}
+
+std::size_t remove_stale_temporaries(const RenderRequest& request) {
+  if (!request.output) return 0;
+  std::vector<fs::path> finals;
+  for (int k : request.frames)
+    for (const io::OutputTarget& t : request.output->targets(k)) finals.push_back(t.path);
+  return io::remove_stale_temporaries(finals);
+}
+
+JobResult render_frames(const render::EmbreeScene& scene, const RenderRequest& request, const FramePlan& plan) {
+  using Clock = std::chrono::steady_clock;
+  JobResult result;
+  const auto start = Clock::now();
+  Progress progress(static_cast<int>(plan.to_render.size()), request.progress);
+  io::WriteQueue queue(kQueueCapacity, kWriterThreads, [&progress](const io::FrameWritten& w) {
+    progress.frame_done(w.render_seconds, w.write_seconds);
+  });
+  const std::string orientation(path::to_string(request.camera.orientation_method()));
+  const std::string position(path::to_string(request.camera.position_method()));
+
+  for (int k : plan.to_render) {
+    if ((result.stop_signal = StopOnSignals::requested()) != 0) break;
+    const path::Pose pose = request.camera.pose_at(request.camera.frame_time(k));
+    render::Film film;
+    const auto frame_start = Clock::now();
+    render::render_frame(scene, pose, request.settings, k, film);
+    const double seconds = std::chrono::duration<double>(Clock::now() - frame_start).count();
+    result.render_seconds += seconds;
+    std::vector<io::OutputTarget> targets;
+    if (request.output) targets = request.output->targets(k);
+    queue.push(std::move(film), io::make_frame_metadata(k, pose, orientation, position, PATHCAST_VERSION_STRING),
+               std::move(targets), seconds);
+    ++result.rendered;
+  }
+  queue.finish();  // the frames rendered are complete on disk, stop or not
+  progress.finish();
+  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+void encode_job_video(const RenderRequest& request) {
+  if (!request.video) return;
+  if (!request.output) throw Error(ExitCode::Internal, "a video needs frame files to encode");
+  std::vector<fs::path> sources;
+  sources.reserve(request.frames.size());
+  for (int k : request.frames) sources.push_back(request.output->video_source(k));
+  io::VideoSettings settings;
+  settings.fps = request.camera.fps();
+  io::encode_video(sources, *request.video, settings);
+}
+
+}  // namespace pathcast::app

@@ -1,0 +1,111 @@
+#include "app/render_options.h"
+
+#include <array>
+#include <span>
+#include <string_view>
+
+#include "base/error.h"
+#include "io/scene_loader.h"
+#include "io/yaml_suggest.h"
+
+namespace pathcast::app {
+
+namespace {
+
+constexpr std::array<std::string_view, 3> kOrientations = {"slerp", "squad", "squad-uniform"};
+constexpr std::array<std::string_view, 3> kPositions = {"linear", "bezier", "lagrange"};
+constexpr std::array<std::string_view, 5> kIntegrators = {"shaded", "ao", "normals", "depth", "albedo"};
+
+// "--orientation: expected one of slerp, squad, squad-uniform, found 'sqad' (did you mean 'squad'?)"
+[[noreturn]] void bad_name(const std::string& option, const std::string& name,
+                           std::span<const std::string_view> names) {
+  std::string message = option + ": expected one of " + io::join_names(names) + ", found '" + name + "'";
+  if (auto near = io::nearest_name(name, names)) message += " (did you mean '" + std::string(*near) + "'?)";
+  throw_usage_error(message);
+}
+
+int checked(int value, int lo, int hi, const std::string& option, const std::string& what) {
+  if (value < lo || value > hi)
+    throw_usage_error(option + ": expected " + what + " from " + std::to_string(lo) + " to " +
+                      std::to_string(hi) + ", found " + std::to_string(value));
+  return value;
+}
+
+}  // namespace
+
+void add_image_options(CLI::App& cli, RenderOptions& o) {
+  o.width_opt = cli.add_option("--width", o.width, "image width in pixels (default: the scene's render.width)");
+  o.height_opt = cli.add_option("--height", o.height, "image height in pixels (default: the scene's)");
+  o.spp_opt = cli.add_option("--spp", o.spp, "samples per pixel (default: the scene's render.spp)");
+  cli.add_option("--integrator", o.integrator,
+                 "shaded, ao, normals, depth or albedo (default: the scene's render.integrator)");
+  cli.add_option("--orientation", o.orientation,
+                 "orientation interpolation: slerp, squad or squad-uniform (default: the path file's)");
+  cli.add_option("--position", o.position,
+                 "position interpolation: linear, bezier or lagrange (default: the path file's)");
+}
+
+void add_frame_options(CLI::App& cli, RenderOptions& o) {
+  o.frames_opt = cli.add_option("--frames", o.frames,
+                                "frames to render, 0-based: 0-99, 0-99:2, 0..9, 3,7,12 (default: all)");
+  o.shard_opt = cli.add_option("--shard", o.shard,
+                               "I/N: render every N-th selected frame starting at the I-th (0-based); "
+                               "default from Slurm/Kubernetes array variables");
+  o.threads_opt = cli.add_option("--threads", o.threads, "ray-casting threads (default: all cores)");
+  auto* force = cli.add_flag("--force", o.force, "re-render frames whose files already exist");
+  auto* skip = cli.add_flag("--skip-existing", o.skip_existing,
+                            "skip frames whose files already exist (the default: resume)");
+  force->excludes(skip);
+  skip->excludes(force);
+  cli.add_flag("--no-output", o.no_output, "render and discard the frames (for timing)");
+  cli.add_flag("--png", o.png, "also write a PNG beside each EXR");
+  cli.add_flag("--exr", o.exr, "also write an EXR beside each PNG");
+  cli.add_flag("--quiet,-q", o.quiet, "no progress output");
+}
+
+scene::RenderSettings apply_image_options(const RenderOptions& o, scene::RenderSettings s) {
+  if (o.width_opt && o.width_opt->count())
+    s.width = checked(o.width, 1, io::kMaxImageSide, "--width", "a width in pixels");
+  if (o.height_opt && o.height_opt->count())
+    s.height = checked(o.height, 1, io::kMaxImageSide, "--height", "a height in pixels");
+  if (o.spp_opt && o.spp_opt->count())
+    s.spp = checked(o.spp, 1, io::kMaxSpp, "--spp", "a number of samples per pixel");
+  if (!o.integrator.empty()) {
+    const auto integrator = scene::parse_integrator(o.integrator);
+    if (!integrator) bad_name("--integrator", o.integrator, kIntegrators);
+    s.integrator = *integrator;
+  }
+  return s;
+}
+
+std::optional<path::OrientationMethod> orientation_option(const RenderOptions& o) {
+  if (o.orientation.empty()) return std::nullopt;
+  if (auto m = path::parse_orientation_method(o.orientation)) return m;
+  if (o.orientation == "c2-spline")
+    throw_usage_error("--orientation: 'c2-spline' is not available yet in this version of pathcast; expected one of " +
+                      io::join_names(kOrientations));
+  bad_name("--orientation", o.orientation, kOrientations);
+}
+
+std::optional<path::PositionMethod> position_option(const RenderOptions& o) {
+  if (o.position.empty()) return std::nullopt;
+  if (auto m = path::parse_position_method(o.position)) return m;
+  bad_name("--position", o.position, kPositions);
+}
+
+int threads_option(const RenderOptions& o) {
+  if (!o.threads_opt || !o.threads_opt->count()) return 0;
+  return checked(o.threads, 1, 4096, "--threads", "a number of threads");
+}
+
+std::optional<std::string> frames_option(const RenderOptions& o) {
+  if (o.frames_opt && o.frames_opt->count()) return o.frames;
+  return std::nullopt;
+}
+
+std::optional<std::string> shard_option(const RenderOptions& o) {
+  if (o.shard_opt && o.shard_opt->count()) return o.shard;
+  return std::nullopt;
+}
+
+}  // namespace pathcast::app

@@ -1,0 +1,45 @@
+// The render options of SPEC §8 shared by `render` (and later `compare` and
+// `batch`): image size, samples, integrator, interpolation methods, frames,
+// shards, threads, outputs. Parsed by CLI11 into plain values; every value is
+// validated here as a usage error (exit 64) before any file is read.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "path/keyframes.h"
+#include "scene/scene.h"
+
+namespace pathcast::app {
+
+struct RenderOptions {
+  int width = 0, height = 0, spp = 0, threads = 0;
+  std::string integrator, orientation, position, frames, shard, video;
+  bool png = false, exr = false, force = false, skip_existing = false, no_output = false, quiet = false;
+
+  // Set by add_*_options: whether the option was given at all.
+  CLI::Option *width_opt = nullptr, *height_opt = nullptr, *spp_opt = nullptr, *threads_opt = nullptr,
+              *frames_opt = nullptr, *shard_opt = nullptr;
+};
+
+// --width --height --spp --integrator --orientation --position
+void add_image_options(CLI::App& cli, RenderOptions& o);
+// --frames --shard --threads --force/--skip-existing --no-output --png --exr --quiet
+void add_frame_options(CLI::App& cli, RenderOptions& o);
+
+// The scene's settings with the command-line overrides applied. Error 64.
+scene::RenderSettings apply_image_options(const RenderOptions& o, scene::RenderSettings settings);
+
+// --orientation / --position, if given. Error 64 for an unknown name.
+std::optional<path::OrientationMethod> orientation_option(const RenderOptions& o);
+std::optional<path::PositionMethod> position_option(const RenderOptions& o);
+
+// --threads as a count (0: TBB's default). Error 64 for N < 1.
+int threads_option(const RenderOptions& o);
+
+std::optional<std::string> frames_option(const RenderOptions& o);
+std::optional<std::string> shard_option(const RenderOptions& o);
+
+}  // namespace pathcast::app
