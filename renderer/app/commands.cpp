@@ -5,6 +5,7 @@ namespace pathcast::app {
 void register_commands(CLI::App& cli, std::vector<Command>& out) {
   out.push_back(add_demo_command(cli));
   out.push_back(add_render_command(cli));
+  out.push_back(add_sample_command(cli));
   out.push_back(add_info_command(cli));
 }
 

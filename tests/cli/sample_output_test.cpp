@@ -214,6 +214,15 @@ TEST(SampleWarnings, PrintedOnStderrWithTheirPlace) {
       << lines[0];
 }
 
+TEST(SampleWarnings, CommandLineMethodThatIgnoresHandles) {
+  // flythrough.yaml has handles and uses bezier; --position linear ignores them.
+  const auto r = run_pathcast({"sample", kFly, "--fps", "1", "--position", "linear"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "pathcast: warning: --position linear ignores the Bézier handles in " + kFly + "\n");
+  const auto b = run_pathcast({"sample", kFly, "--fps", "1", "--position", "bezier"});
+  EXPECT_EQ(b.err, "");
+}
+
 TEST(SampleExamples, EveryExampleSamplesCleanly) {
   for (const auto& e : std::filesystem::directory_iterator(kSource / "paths")) {
     if (e.path().extension() != ".yaml") continue;
@@ -267,4 +276,11 @@ TEST(SampleUsage, HelpExplainsTheCommand) {
   for (const char* w : {"--fps", "--times", "--orientation", "--position", "--format",
                         "Columns:", "Examples:", "angular_speed", "Exit status"})
     EXPECT_NE(r.out.find(w), std::string::npos) << w;
+}
+
+TEST(SampleOutput, FullDiskIsCantCreate) {
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const auto r = run_pathcast({"sample", kOrbit}, "/dev/full");
+  EXPECT_EQ(r.status, 73);
+  EXPECT_EQ(r.err, "pathcast: cannot write the samples to standard output: No space left on device\n");
 }
