@@ -131,7 +131,8 @@ std::string resolve_mesh(const YamlNode& value, const std::filesystem::path& bas
   const std::string written = value.text();
   if (written.empty()) value.fail_expected("a mesh file name");
   std::filesystem::path p(written);
-  if (p.is_relative()) p = base / p;
+  const bool relative = p.is_relative();
+  if (relative) p = base / p;
   const std::string resolved = p.lexically_normal().string();
   std::error_code ec;
   const auto status = std::filesystem::status(p, ec);
@@ -143,7 +144,7 @@ std::string resolve_mesh(const YamlNode& value, const std::filesystem::path& bas
   else if (::access(p.c_str(), R_OK) != 0)
     problem = "mesh file not readable: " + resolved;
   if (!problem.empty()) {
-    if (p.is_relative() && !base.empty()) problem += " (mesh paths are relative to the scene file)";
+    if (relative) problem += " (mesh paths are relative to the scene file)";
     throw Error(ExitCode::NoInput, value.mark(), value.field() + ": " + problem);
   }
   return resolved;
