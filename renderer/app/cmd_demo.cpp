@@ -2,13 +2,13 @@
 // and flythrough (demo_assets.h) rendered as DIR/frame_####.png and encoded
 // to DIR/demo.mp4 — no input files, well under a minute on two cores at the
 // default 640×360 (SPEC §8).
+#include <tbb/global_control.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
-
-#include <tbb/global_control.h>
 
 #include "app/commands.h"
 #include "app/demo_assets.h"
@@ -32,15 +32,14 @@ struct DemoOptions {
 
 int run_demo(const DemoOptions& o) {
   if (o.width < 2 || o.width > io::kMaxImageSide || o.height < 2 || o.height > io::kMaxImageSide)
-    throw_usage_error("--width/--height: expected 2 to " + std::to_string(io::kMaxImageSide) + " pixels, found " +
-                      std::to_string(o.width) + "x" + std::to_string(o.height));
+    throw_usage_error("--width/--height: expected 2 to " + std::to_string(io::kMaxImageSide) +
+                      " pixels, found " + std::to_string(o.width) + "x" + std::to_string(o.height));
   if (o.threads_opt->count() && o.threads < 1)
     throw_usage_error("--threads: expected a number of threads >= 1, found " + std::to_string(o.threads));
 
   // The embedded files are checked by the same loaders as any user file.
   io::Diagnostics diagnostics;
-  const scene::SceneDescription description =
-      io::parse_scene(demo_scene_yaml(), kDemoSceneName, diagnostics);
+  const scene::SceneDescription description = io::parse_scene(demo_scene_yaml(), kDemoSceneName, diagnostics);
   const path::PathSpec spec = io::parse_camera_path(demo_path_yaml(), kDemoPathName, diagnostics);
   diagnostics.print(stderr);
   const path::CameraPath camera(spec);
@@ -62,10 +61,11 @@ int run_demo(const DemoOptions& o) {
   remove_stale_temporaries(request);
 
   std::optional<tbb::global_control> limit;
-  if (o.threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(o.threads));
+  if (o.threads > 0)
+    limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(o.threads));
   if (!o.quiet)
-    std::fprintf(stderr, "pathcast demo: %s with %s, %d frames at %dx%d into %s\n", kDemoSceneName, kDemoPathName,
-                 camera.frame_count(), o.width, o.height, dir.c_str());
+    std::fprintf(stderr, "pathcast demo: %s with %s, %d frames at %dx%d into %s\n", kDemoSceneName,
+                 kDemoPathName, camera.frame_count(), o.width, o.height, dir.c_str());
   const render::EmbreeScene scene(description);
   const JobResult result = render_frames(scene, request, plan_frames(request));
   if (result.stop_signal != 0) {

@@ -55,8 +55,8 @@ int run_info(const InfoOptions& o) {
   } else {
     const glm::dvec3 size = s.bounds_max - s.bounds_min;
     std::printf("bounds       min [%.4g, %.4g, %.4g]  max [%.4g, %.4g, %.4g]  size %.4g x %.4g x %.4g\n",
-                s.bounds_min.x, s.bounds_min.y, s.bounds_min.z, s.bounds_max.x, s.bounds_max.y, s.bounds_max.z,
-                size.x, size.y, size.z);
+                s.bounds_min.x, s.bounds_min.y, s.bounds_min.z, s.bounds_max.x, s.bounds_max.y,
+                s.bounds_max.z, size.x, size.y, size.z);
   }
   std::printf("geometry     %.3f s (mesh import, generators, transforms)\n", s.geometry_seconds);
   std::printf("bvh build    %.3f s\n", s.build_seconds);

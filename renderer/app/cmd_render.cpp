@@ -7,12 +7,12 @@
 // files (65/66), the output pattern and the frame selection (64), the output
 // directories (73). Then the Embree scene is built once and the frames are
 // rendered in order (render_job.h). Resume is the default.
+#include <tbb/global_control.h>
+
 #include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
-
-#include <tbb/global_control.h>
 
 #include "app/commands.h"
 #include "app/frame_selection.h"
@@ -39,8 +39,8 @@ path::CameraPath make_camera(const path::PathSpec& spec, const std::string& file
                              std::optional<path::OrientationMethod> orientation,
                              std::optional<path::PositionMethod> position) {
   if (position == path::PositionMethod::Lagrange && spec.loop)
-    throw_usage_error("--position lagrange cannot close a loop (it is one polynomial through all keys); " + file +
-                      " has 'loop: true'");
+    throw_usage_error("--position lagrange cannot close a loop (it is one polynomial through all keys); " +
+                      file + " has 'loop: true'");
   return path::CameraPath(spec, orientation.value_or(spec.orientation), position.value_or(spec.position));
 }
 
@@ -51,11 +51,15 @@ int run_render(const RenderCommandOptions& o) {
   const auto orientation = orientation_option(r);
   const auto position = position_option(r);
   const bool has_output = o.output_opt->count() > 0;
-  if (r.no_output && has_output) throw_usage_error("-o and --no-output: give one (--no-output writes nothing)");
+  if (r.no_output && has_output)
+    throw_usage_error("-o and --no-output: give one (--no-output writes nothing)");
   if (!r.no_output && !has_output)
-    throw_usage_error("missing -o PATTERN (e.g. -o out/frame_####.exr), or --no-output to discard the frames");
-  if (r.no_output && (r.png || r.exr)) throw_usage_error("--png/--exr add output files; --no-output writes none");
-  if (r.no_output && !r.video.empty()) throw_usage_error("--video encodes the frame files; --no-output writes none");
+    throw_usage_error(
+        "missing -o PATTERN (e.g. -o out/frame_####.exr), or --no-output to discard the frames");
+  if (r.no_output && (r.png || r.exr))
+    throw_usage_error("--png/--exr add output files; --no-output writes none");
+  if (r.no_output && !r.video.empty())
+    throw_usage_error("--video encodes the frame files; --no-output writes none");
   std::optional<io::OutputPattern> pattern;
   if (!r.no_output) pattern.emplace(o.output, r.png, r.exr);
 
@@ -73,17 +77,22 @@ int run_render(const RenderCommandOptions& o) {
   if (pattern) pattern->check_frame_count(selection.frames.size());
   if (!r.video.empty()) {
     if (selection.shard.count > 1)
-      throw_usage_error("--video encodes every frame of the path, but this run renders shard " +
-                        std::to_string(selection.shard.index) + "/" + std::to_string(selection.shard.count) +
-                        " (from " + selection.shard.source +
-                        "); render the shards without --video, then run once more with --video (complete frames "
-                        "are skipped)");
+      throw_usage_error(
+          "--video encodes every frame of the path, but this run renders shard " +
+          std::to_string(selection.shard.index) + "/" + std::to_string(selection.shard.count) + " (from " +
+          selection.shard.source +
+          "); render the shards without --video, then run once more with --video (complete frames "
+          "are skipped)");
     if (static_cast<int>(selection.frames.size()) != camera.frame_count())
       throw_usage_error("--video encodes every frame of the path, but --frames selects " +
                         std::to_string(selection.frames.size()) + " of its " +
                         std::to_string(camera.frame_count()) + " frames");
   }
-  RenderRequest request{camera, settings, selection.frames, pattern, r.force,
+  RenderRequest request{camera,
+                        settings,
+                        selection.frames,
+                        pattern,
+                        r.force,
                         r.video.empty() ? std::nullopt : std::optional<std::filesystem::path>(r.video),
                         r.quiet ? ProgressMode::Quiet : ProgressMode::Auto};
   check_outputs_writable(request);
@@ -100,11 +109,12 @@ int run_render(const RenderCommandOptions& o) {
   JobResult result;
   if (!plan.to_render.empty()) {
     std::optional<tbb::global_control> limit;
-    if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+    if (threads > 0)
+      limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
     const render::EmbreeScene scene(description);
     if (scene.stats().degenerate_dropped > 0)
-      std::fprintf(stderr, "pathcast: %s: warning: dropped %zu degenerate (zero-area) triangles\n", o.scene.c_str(),
-                   scene.stats().degenerate_dropped);
+      std::fprintf(stderr, "pathcast: %s: warning: dropped %zu degenerate (zero-area) triangles\n",
+                   o.scene.c_str(), scene.stats().degenerate_dropped);
     result = render_frames(scene, request, plan);
   }
   if (result.stop_signal != 0 || StopOnSignals::requested() != 0) {
@@ -127,12 +137,14 @@ int run_render(const RenderCommandOptions& o) {
 
 Command add_render_command(CLI::App& cli) {
   auto o = std::make_shared<RenderCommandOptions>();
-  CLI::App* sub = cli.add_subcommand("render", "Render the frames of a camera path through a scene (EXR/PNG, video)");
+  CLI::App* sub =
+      cli.add_subcommand("render", "Render the frames of a camera path through a scene (EXR/PNG, video)");
   sub->add_option("SCENE", o->scene, "scene file (YAML; see scenes/*.yaml)")->required();
   sub->add_option("PATH", o->path, "camera path file (YAML; see paths/*.yaml)")->required();
-  o->output_opt = sub->add_option("-o,--output", o->output,
-                                  "output pattern, e.g. out/frame_####.exr (# = one digit of the frame number; "
-                                  "%04d also works; the extension picks EXR or PNG)");
+  o->output_opt =
+      sub->add_option("-o,--output", o->output,
+                      "output pattern, e.g. out/frame_####.exr (# = one digit of the frame number; "
+                      "%04d also works; the extension picks EXR or PNG)");
   add_image_options(*sub, o->r);
   add_frame_options(*sub, o->r);
   sub->add_option("--video", o->r.video, "also encode every frame into this video (H.264 MP4, via ffmpeg)");
@@ -142,9 +154,12 @@ Command add_render_command(CLI::App& cli) {
       "SIGINT/SIGTERM stop after the current frame (exit 130/143).\n"
       "\n"
       "Examples:\n"
-      "  pathcast render scenes/atrium.yaml paths/atrium.yaml -o out/atrium/frame_####.png --video out/atrium.mp4\n"
-      "  pathcast render scenes/primitives.yaml paths/orbit.yaml -o out/orbit/frame_####.exr --png --frames 0-9\n"
-      "  pathcast render scenes/bunny.yaml paths/orbit.yaml -o out/f_####.exr --shard 0/4   (one of 4 machines)\n"
+      "  pathcast render scenes/atrium.yaml paths/atrium.yaml -o out/atrium/frame_####.png --video "
+      "out/atrium.mp4\n"
+      "  pathcast render scenes/primitives.yaml paths/orbit.yaml -o out/orbit/frame_####.exr --png --frames "
+      "0-9\n"
+      "  pathcast render scenes/bunny.yaml paths/orbit.yaml -o out/f_####.exr --shard 0/4   (one of 4 "
+      "machines)\n"
       "\n"
       "Exit status: 0 ok, 64 bad command line, 65 bad scene/path data, 66 input file missing,\n"
       "73 output cannot be written, 130/143 interrupted.\n");

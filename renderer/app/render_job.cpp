@@ -73,15 +73,16 @@ void check_outputs_writable(const RenderRequest& request) {
       for (const io::OutputTarget& t : request.output->targets(k)) {
         std::error_code ec;
         if (fs::is_directory(t.path, ec))
-          throw Error(ExitCode::CantCreate,
-                      "cannot write frame " + std::to_string(k) + " to " + t.path.string() + ": it is a directory");
+          throw Error(ExitCode::CantCreate, "cannot write frame " + std::to_string(k) + " to " +
+                                                t.path.string() + ": it is a directory");
       }
   }
   if (request.video) {
     check_directory(request.video->parent_path(), "the video");
     std::error_code ec;
     if (fs::is_directory(*request.video, ec))
-      throw Error(ExitCode::CantCreate, "cannot write the video to " + request.video->string() + ": it is a directory");
+      throw Error(ExitCode::CantCreate,
+                  "cannot write the video to " + request.video->string() + ": it is a directory");
   }
 }
 
@@ -90,7 +91,8 @@ FramePlan plan_frames(const RenderRequest& request) {
   for (int k : request.frames) {
     bool complete = request.output && !request.force;
     if (complete)
-      for (const io::OutputTarget& t : request.output->targets(k)) complete = complete && io::final_exists(t.path);
+      for (const io::OutputTarget& t : request.output->targets(k))
+        complete = complete && io::final_exists(t.path);
     (complete ? plan.complete : plan.to_render).push_back(k);
   }
   return plan;
@@ -104,7 +106,8 @@ std::size_t remove_stale_temporaries(const RenderRequest& request) {
   return io::remove_stale_temporaries(finals);
 }
 
-JobResult render_frames(const render::EmbreeScene& scene, const RenderRequest& request, const FramePlan& plan) {
+JobResult render_frames(const render::EmbreeScene& scene, const RenderRequest& request,
+                        const FramePlan& plan) {
   using Clock = std::chrono::steady_clock;
   JobResult result;
   const auto start = Clock::now();
@@ -125,7 +128,8 @@ JobResult render_frames(const render::EmbreeScene& scene, const RenderRequest& r
     result.render_seconds += seconds;
     std::vector<io::OutputTarget> targets;
     if (request.output) targets = request.output->targets(k);
-    queue.push(std::move(film), io::make_frame_metadata(k, pose, orientation, position, PATHCAST_VERSION_STRING),
+    queue.push(std::move(film),
+               io::make_frame_metadata(k, pose, orientation, position, PATHCAST_VERSION_STRING),
                std::move(targets), seconds);
     ++result.rendered;
   }

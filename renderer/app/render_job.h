@@ -29,9 +29,9 @@
 namespace pathcast::app {
 
 struct RenderRequest {
-  path::CameraPath camera;          // with the interpolation methods to render
-  scene::RenderSettings settings;   // the scene's, after command-line overrides
-  std::vector<int> frames;          // frame numbers this process owns (range, shard), ascending
+  path::CameraPath camera;                     // with the interpolation methods to render
+  scene::RenderSettings settings;              // the scene's, after command-line overrides
+  std::vector<int> frames;                     // frame numbers this process owns (range, shard), ascending
   std::optional<io::OutputPattern> output;     // none: render and discard (--no-output)
   bool force = false;                          // re-render frames already complete on disk
   std::optional<std::filesystem::path> video;  // encoded from every frame of the path afterwards
@@ -57,9 +57,9 @@ FramePlan plan_frames(const RenderRequest& request);
 std::size_t remove_stale_temporaries(const RenderRequest& request);
 
 struct JobResult {
-  int rendered = 0;         // frames rendered and written (or discarded with no output)
-  int stop_signal = 0;      // SIGINT/SIGTERM that stopped the job early, else 0
-  double seconds = 0.0;     // wall time of the loop
+  int rendered = 0;             // frames rendered and written (or discarded with no output)
+  int stop_signal = 0;          // SIGINT/SIGTERM that stopped the job early, else 0
+  double seconds = 0.0;         // wall time of the loop
   double render_seconds = 0.0;  // summed ray casting time of the frames
 };
 
@@ -67,7 +67,8 @@ struct JobResult {
 // atomically. Between frames it checks StopOnSignals::requested(): when a
 // stop was asked for, the frames already rendered are written and the loop
 // returns early with stop_signal set. Errors writing (exit 73) are rethrown.
-JobResult render_frames(const render::EmbreeScene& scene, const RenderRequest& request, const FramePlan& plan);
+JobResult render_frames(const render::EmbreeScene& scene, const RenderRequest& request,
+                        const FramePlan& plan);
 
 // Encodes request.video from every frame of the path (request.frames must be
 // all of them; the commands refuse --video otherwise). No-op without a video.

@@ -34,7 +34,8 @@ int checked(int value, int lo, int hi, const std::string& option, const std::str
 }  // namespace
 
 void add_image_options(CLI::App& cli, RenderOptions& o) {
-  o.width_opt = cli.add_option("--width", o.width, "image width in pixels (default: the scene's render.width)");
+  o.width_opt =
+      cli.add_option("--width", o.width, "image width in pixels (default: the scene's render.width)");
   o.height_opt = cli.add_option("--height", o.height, "image height in pixels (default: the scene's)");
   o.spp_opt = cli.add_option("--spp", o.spp, "samples per pixel (default: the scene's render.spp)");
   cli.add_option("--integrator", o.integrator,
@@ -82,8 +83,9 @@ std::optional<path::OrientationMethod> orientation_option(const RenderOptions& o
   if (o.orientation.empty()) return std::nullopt;
   if (auto m = path::parse_orientation_method(o.orientation)) return m;
   if (o.orientation == "c2-spline")
-    throw_usage_error("--orientation: 'c2-spline' is not available yet in this version of pathcast; expected one of " +
-                      io::join_names(kOrientations));
+    throw_usage_error(
+        "--orientation: 'c2-spline' is not available yet in this version of pathcast; expected one of " +
+        io::join_names(kOrientations));
   bad_name("--orientation", o.orientation, kOrientations);
 }
 

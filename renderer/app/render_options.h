@@ -4,10 +4,9 @@
 // validated here as a usage error (exit 64) before any file is read.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "path/keyframes.h"
 #include "scene/scene.h"

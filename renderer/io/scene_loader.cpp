@@ -6,10 +6,9 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <glm/common.hpp>
 #include <optional>
 #include <system_error>
-
-#include <glm/common.hpp>
 
 #include "io/yaml_map.h"
 #include "io/yaml_suggest.h"
@@ -258,7 +257,8 @@ scene::SceneDescription read_scene(const YamlDocument& doc, Diagnostics& diagnos
   const YamlNode root = doc.root_map(kWhatFile);
   require_tag(root);
   const YamlMap top(root, kTopKeys);
-  top.get("scene").integer([](std::int64_t v) { return v == 1; }, "1 (the scene version this pathcast reads)");
+  top.get("scene").integer([](std::int64_t v) { return v == 1; },
+                           "1 (the scene version this pathcast reads)");
 
   SceneDescription out;
   if (auto v = top.find("sky")) read_sky(*v, out.sky);

@@ -30,7 +30,7 @@ scene::SceneDescription read_scene(const YamlDocument& doc, Diagnostics& diagnos
 // Limits that keep everything derived from a scene finite in the renderer's
 // single-precision geometry and its image buffers.
 inline constexpr double kMaxSceneCoordinate = 1e9;  // per axis: positions, sizes, translations
-inline constexpr int kMaxImageSide = 16384;        // width and height
+inline constexpr int kMaxImageSide = 16384;         // width and height
 inline constexpr int kMaxSpp = 65536;
 inline constexpr int kMaxAoSamples = 1024;
 

@@ -50,9 +50,9 @@ TEST(RenderDemo, WritesEveryFrameAndTheVideo) {
 
   // The demo's frame is the example files' frame, bit for bit.
   const fs::path same = pathcast::testing::fresh_dir("demo_same");
-  const auto again = run_pathcast({"render", (kSource / "scenes" / "atrium.yaml").string(),
-                                   (kSource / "paths" / "atrium.yaml").string(), "-o", (same / "f_####.png").string(),
-                                   "--width", "48", "--height", "28", "--frames", "60", "--quiet"});
+  const auto again = run_pathcast(
+      {"render", (kSource / "scenes" / "atrium.yaml").string(), (kSource / "paths" / "atrium.yaml").string(),
+       "-o", (same / "f_####.png").string(), "--width", "48", "--height", "28", "--frames", "60", "--quiet"});
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_EQ(read_bytes(same / "f_0060.png"), read_bytes(dir / "frame_0060.png"));
 }

@@ -28,7 +28,8 @@ const std::string kShort = (kSource / "tests" / "data" / "render" / "short.yaml"
   if (lines.size() != 1) return ::testing::AssertionFailure() << "expected one line, got: " << err;
   if (lines[0].rfind("pathcast: ", 0) != 0) return ::testing::AssertionFailure() << "no prefix: " << err;
   for (const auto& w : words)
-    if (lines[0].find(w) == std::string::npos) return ::testing::AssertionFailure() << "no '" << w << "' in: " << err;
+    if (lines[0].find(w) == std::string::npos)
+      return ::testing::AssertionFailure() << "no '" << w << "' in: " << err;
   return ::testing::AssertionSuccess();
 }
 
@@ -53,7 +54,9 @@ TEST(RenderErrors, CommandLineMistakesAreUsageErrorsBeforeAnyOutput) {
       {{"-o", "OUT", "--shard", "3/3"}, 64, {"3/3"}},
       {{"-o", (dir / "f.xyz").string()}, 64, {"f.xyz"}},
       {{"-o", (dir / "single.png").string()}, 64, {"single.png"}},
-      {{"-o", "OUT", "--video", (dir / "v.mp4").string(), "--frames", "0-1"}, 64, {"--video", "2 of its 4 frames"}},
+      {{"-o", "OUT", "--video", (dir / "v.mp4").string(), "--frames", "0-1"},
+       64,
+       {"--video", "2 of its 4 frames"}},
       {{"-o", "OUT", "--video", (dir / "v.mp4").string(), "--shard", "0/2"}, 64, {"--video", "shard 0/2"}},
       {{"--no-output", "--video", (dir / "v.mp4").string()}, 64, {"--video", "--no-output"}},
       {{"--no-output", "-o", "OUT"}, 64, {"--no-output"}},
@@ -89,7 +92,8 @@ TEST(RenderErrors, BadOrMissingInputsBeforeAnyOutput) {
   EXPECT_TRUE(one_error_line(r.err, {(dir / "bad_scene.yaml").string() + ":2:15:", "render.spp"}));
   r = render((dir / "missing_mesh.yaml").string(), kShort);
   EXPECT_EQ(r.status, 66);
-  EXPECT_TRUE(one_error_line(r.err, {(dir / "missing_mesh.yaml").string() + ":3:11:", "mesh file not found"}));
+  EXPECT_TRUE(
+      one_error_line(r.err, {(dir / "missing_mesh.yaml").string() + ":3:11:", "mesh file not found"}));
   r = render((dir / "bad_mesh.yaml").string(), kShort);
   EXPECT_EQ(r.status, 65);
   EXPECT_TRUE(one_error_line(r.err, {(dir / "bad_mesh.yaml").string() + ":4:5:", "broken.obj"}));

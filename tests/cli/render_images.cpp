@@ -80,8 +80,10 @@ std::size_t distinct_pixels(const Image& image) {
 }
 
 int video_frame_count(const fs::path& video) {
-  const std::string command = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                              "stream=nb_read_frames -of csv=p=0 '" + video.string() + "' 2>/dev/null";
+  const std::string command =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames -of csv=p=0 '" +
+      video.string() + "' 2>/dev/null";
   std::FILE* p = ::popen(command.c_str(), "r");
   if (!p) return -1;
   int frames = -1;
@@ -98,9 +100,10 @@ Comparison compare_images(const fs::path& rendered, const fs::path& reference, c
   if (!a.ok()) return {false, "rendered image: " + a.error};
   if (!b.ok()) return {false, "reference image: " + b.error};
   if (a.width != b.width || a.height != b.height || a.channels < 4 || b.channels < 4)
-    return {false, "size or channels differ: rendered " + std::to_string(a.width) + "x" + std::to_string(a.height) +
-                       "x" + std::to_string(a.channels) + ", reference " + std::to_string(b.width) + "x" +
-                       std::to_string(b.height) + "x" + std::to_string(b.channels)};
+    return {false, "size or channels differ: rendered " + std::to_string(a.width) + "x" +
+                       std::to_string(a.height) + "x" + std::to_string(a.channels) + ", reference " +
+                       std::to_string(b.width) + "x" + std::to_string(b.height) + "x" +
+                       std::to_string(b.channels)};
   OIIO::ImageBuf A(rendered.string()), B(reference.string());
   OIIO::ROI roi = OIIO::get_roi(A.spec());
   roi.chbegin = 0;
@@ -113,7 +116,8 @@ Comparison compare_images(const fs::path& rendered, const fs::path& reference, c
   const double pixels = static_cast<double>(a.width) * a.height;
   const double percent = 100.0 * static_cast<double>(r.nfail) / pixels;
   char stats[256];
-  std::snprintf(stats, sizeof stats, "%llu pixels over %.4g (%.4f %%, allowed %.4g %%), max error %.5g at (%d, %d) "
+  std::snprintf(stats, sizeof stats,
+                "%llu pixels over %.4g (%.4f %%, allowed %.4g %%), max error %.5g at (%d, %d) "
                 "channel %d (hard limit %.4g), mean %.3g",
                 static_cast<unsigned long long>(r.nfail), t.fail, percent, t.fail_percent, r.maxerror, r.maxx,
                 r.maxy, r.maxc, t.hard_fail, r.meanerror);

@@ -1,9 +1,8 @@
 // `pathcast render` end to end (SPEC §7, §8): every example scene with every
 // example path, a key's exact pose in the EXR metadata, bit-identical frames
 // for any thread count or frame subset, and the video. Small sizes only.
-#include <gtest/gtest.h>
-
 #include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
@@ -37,8 +36,8 @@ TEST(RenderOutput, EveryExampleSceneWithEveryExamplePath) {
   for (const auto& s : scenes)
     for (const auto& p : paths) {
       const std::string pattern = (dir / (s + "_" + p + "_####.png")).string();
-      const auto r = run_pathcast({"render", scene(s), path_file(p), "-o", pattern, "--width", "64", "--height",
-                                   "36", "--frames", "40", "--quiet"});
+      const auto r = run_pathcast({"render", scene(s), path_file(p), "-o", pattern, "--width", "64",
+                                   "--height", "36", "--frames", "40", "--quiet"});
       ASSERT_EQ(r.status, 0) << s << " × " << p << ": " << r.err;
       EXPECT_EQ(r.err, "") << "--quiet prints nothing";
       const auto image = read_image(dir / (s + "_" + p + "_0040.png"));
@@ -53,8 +52,8 @@ TEST(RenderOutput, EveryExampleSceneWithEveryExamplePath) {
 // Several frames in both formats, with progress lines on a non-terminal.
 TEST(RenderOutput, FramesInBothFormatsWithProgressLines) {
   const fs::path dir = fresh_dir("both");
-  const auto r = run_pathcast({"render", scene("primitives"), kShort, "-o", (dir / "f_%04d.exr").string(), "--png",
-                               "--width", "64", "--height", "36"});
+  const auto r = run_pathcast({"render", scene("primitives"), kShort, "-o", (dir / "f_%04d.exr").string(),
+                               "--png", "--width", "64", "--height", "36"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(pathcast::testing::list_dir(dir),
             (std::vector<std::string>{"f_0000.exr", "f_0000.png", "f_0001.exr", "f_0001.png", "f_0002.exr",
@@ -78,16 +77,16 @@ TEST(RenderOutput, FramesInBothFormatsWithProgressLines) {
 TEST(RenderOutput, FrameAtAKeyHasTheKeysPose) {
   const fs::path dir = fresh_dir("key_pose");
   // paths/orbit.yaml: 30 fps, key 1 at t = 2 s is frame 60, key 2 at t = 4 s is frame 120.
-  const auto r = run_pathcast({"render", scene("primitives"), path_file("orbit"), "-o",
-                               (dir / "f_####.exr").string(), "--width", "64", "--height", "36", "--frames",
-                               "60,120", "--quiet"});
+  const auto r =
+      run_pathcast({"render", scene("primitives"), path_file("orbit"), "-o", (dir / "f_####.exr").string(),
+                    "--width", "64", "--height", "36", "--frames", "60,120", "--quiet"});
   ASSERT_EQ(r.status, 0) << r.err;
   pathcast::io::Diagnostics d;
   const auto spec = pathcast::io::load_camera_path(path_file("orbit"), d);
   for (int key : {1, 2}) {
     const int frame = 60 * key;
-    auto in = OIIO::ImageInput::open((dir / ("f_" + std::string(frame < 100 ? "00" : "0") + std::to_string(frame) +
-                                             ".exr")).string());
+    auto in = OIIO::ImageInput::open(
+        (dir / ("f_" + std::string(frame < 100 ? "00" : "0") + std::to_string(frame) + ".exr")).string());
     ASSERT_TRUE(in) << OIIO::geterror();
     const OIIO::ImageSpec& s = in->spec();
     EXPECT_EQ(s.get_int_attribute("pathcast:frame", -1), frame);
@@ -95,7 +94,8 @@ TEST(RenderOutput, FrameAtAKeyHasTheKeysPose) {
     const OIIO::ParamValue* pos = s.find_attribute("pathcast:position");
     ASSERT_TRUE(pos);
     const float* p = static_cast<const float*>(pos->data());
-    for (int i = 0; i < 3; ++i) EXPECT_EQ(p[i], static_cast<float>(spec.keys[key].position[i])) << "axis " << i;
+    for (int i = 0; i < 3; ++i)
+      EXPECT_EQ(p[i], static_cast<float>(spec.keys[key].position[i])) << "axis " << i;
     const OIIO::ParamValue* q = s.find_attribute("pathcast:orientation");
     ASSERT_TRUE(q);
     const float* qv = static_cast<const float*>(q->data());
@@ -114,9 +114,9 @@ TEST(RenderOutput, FrameAtAKeyHasTheKeysPose) {
 // The methods on the command line override the file's and are recorded.
 TEST(RenderOutput, MethodOverridesAreRecorded) {
   const fs::path dir = fresh_dir("methods");
-  const auto r = run_pathcast({"render", scene("primitives"), path_file("orbit"), "-o", (dir / "f_####.exr").string(),
-                               "--width", "32", "--height", "18", "--frames", "30", "--orientation", "slerp",
-                               "--position", "linear", "--quiet"});
+  const auto r = run_pathcast({"render", scene("primitives"), path_file("orbit"), "-o",
+                               (dir / "f_####.exr").string(), "--width", "32", "--height", "18", "--frames",
+                               "30", "--orientation", "slerp", "--position", "linear", "--quiet"});
   ASSERT_EQ(r.status, 0) << r.err;
   auto in = OIIO::ImageInput::open((dir / "f_0030.exr").string());
   ASSERT_TRUE(in);
@@ -133,7 +133,8 @@ TEST(RenderOutput, MethodOverridesAreRecorded) {
 TEST(RenderOutput, DeterministicForThreadsAndFrameSubsets) {
   const fs::path one = fresh_dir("threads1"), two = fresh_dir("threads2"), run = fresh_dir("run0_9"),
                  alone = fresh_dir("alone7");
-  const std::vector<std::string> common = {"--width", "80", "--height", "45", "--spp", "2", "--quiet", "--png"};
+  const std::vector<std::string> common = {"--width", "80", "--height", "45",
+                                           "--spp",   "2",  "--quiet",  "--png"};
   auto render = [&](const fs::path& dir, std::vector<std::string> extra) {
     std::vector<std::string> args = {"render", scene("primitives"), path_file("orbit"), "-o",
                                      (dir / "f_####.exr").string()};
@@ -159,21 +160,23 @@ TEST(RenderOutput, DeterministicForThreadsAndFrameSubsets) {
 
 TEST(RenderOutput, VideoHasEveryFrame) {
   const fs::path dir = fresh_dir("video");
-  const auto r = run_pathcast({"render", scene("primitives"), kShort, "-o", (dir / "frames" / "f_####.png").string(),
-                               "--width", "63", "--height", "35", "--video", (dir / "out.mp4").string(), "--quiet"});
+  const auto r =
+      run_pathcast({"render", scene("primitives"), kShort, "-o", (dir / "frames" / "f_####.png").string(),
+                    "--width", "63", "--height", "35", "--video", (dir / "out.mp4").string(), "--quiet"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(pathcast::testing::video_frame_count(dir / "out.mp4"), 4);
   // Without a video the frames alone: the same command resumes and encodes again.
-  const auto again = run_pathcast({"render", scene("primitives"), kShort, "-o",
-                                   (dir / "frames" / "f_####.png").string(), "--width", "63", "--height", "35",
-                                   "--video", (dir / "again.mp4").string()});
+  const auto again =
+      run_pathcast({"render", scene("primitives"), kShort, "-o", (dir / "frames" / "f_####.png").string(),
+                    "--width", "63", "--height", "35", "--video", (dir / "again.mp4").string()});
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_NE(again.err.find("4 of 4 frames already complete"), std::string::npos) << again.err;
   EXPECT_EQ(pathcast::testing::video_frame_count(dir / "again.mp4"), 4);
 }
 
 TEST(RenderOutput, NoOutputWritesNothing) {
-  const auto r = run_pathcast({"render", scene("primitives"), kShort, "--no-output", "--width", "32", "--height", "18"});
+  const auto r =
+      run_pathcast({"render", scene("primitives"), kShort, "--no-output", "--width", "32", "--height", "18"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("frame 4/4 render"), std::string::npos) << r.err;
 }

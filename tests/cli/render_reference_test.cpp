@@ -3,10 +3,9 @@
 // OIIO::ImageBufAlgo::compare at the OIIO-testsuite thresholds. With
 // PATHCAST_UPDATE_REFERENCES=1 the rendered frames replace the references
 // (see tests/references/README.md). An empty or unreadable output always fails.
-#include <gtest/gtest.h>
-
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -51,10 +50,11 @@ TEST(RenderReference, ExampleScenesMatchTheirReferences) {
     for (const char* integrator : kIntegrators) {
       const std::string name = std::string(shot.scene) + "_" + integrator;
       const std::string frame = std::to_string(shot.frame);
-      const auto r = run_pathcast({"render", (kSource / "scenes" / (std::string(shot.scene) + ".yaml")).string(),
-                                   (kSource / "paths" / (std::string(shot.path) + ".yaml")).string(), "-o",
-                                   (dir / (name + "_####.exr")).string(), "--width", "160", "--height", "90",
-                                   "--integrator", integrator, "--frames", frame, "--quiet"});
+      const auto r =
+          run_pathcast({"render", (kSource / "scenes" / (std::string(shot.scene) + ".yaml")).string(),
+                        (kSource / "paths" / (std::string(shot.path) + ".yaml")).string(), "-o",
+                        (dir / (name + "_####.exr")).string(), "--width", "160", "--height", "90",
+                        "--integrator", integrator, "--frames", frame, "--quiet"});
       ASSERT_EQ(r.status, 0) << name << ": " << r.err;
       const fs::path rendered = dir / (name + "_" + std::string(4 - frame.size(), '0') + frame + ".exr");
       const fs::path reference = kReferences / (name + ".exr");
@@ -95,7 +95,8 @@ TEST(RenderReference, ComparisonFailsWhatItShould) {
   const auto two = compare_images(write("two.exr", {{10, 0.006f}, {500, -0.006f}}), base);
   EXPECT_TRUE(two.passed) << two.message;
   // Four such pixels: 0.028 %, too many.
-  EXPECT_FALSE(compare_images(write("four.exr", {{1, 0.006f}, {2, 0.006f}, {3, 0.006f}, {4, 0.006f}}), base).passed);
+  EXPECT_FALSE(
+      compare_images(write("four.exr", {{1, 0.006f}, {2, 0.006f}, {3, 0.006f}, {4, 0.006f}}), base).passed);
   // One pixel over the hard limit fails on its own.
   EXPECT_FALSE(compare_images(write("hard.exr", {{77, 0.02f}}), base).passed);
   // Empty, unreadable, missing, or another size: always a failure.

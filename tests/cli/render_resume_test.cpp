@@ -2,8 +2,8 @@
 // deleted in between is rendered again, --force re-renders, stale
 // temporaries of the run's frames are removed, and SIGINT/SIGTERM stop
 // after the current frame with 130/143 and leave only complete frames.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/stat.h>
@@ -47,8 +47,9 @@ ino_t inode(const fs::path& p) {
 
 TEST(RenderResume, SkipsCompleteFramesRerendersMissingOnesAndForce) {
   const fs::path dir = fresh_dir("resume");
-  const std::vector<std::string> args = {"render", kScene, kOrbit, "-o", (dir / "f_####.exr").string(), "--png",
-                                         "--width", "48", "--height", "27", "--frames", "0-4"};
+  const std::vector<std::string> args = {
+      "render",   kScene, kOrbit,     "-o", (dir / "f_####.exr").string(), "--png", "--width", "48",
+      "--height", "27",   "--frames", "0-4"};
   auto render = [&](std::vector<std::string> extra = {}) {
     std::vector<std::string> a = args;
     a.insert(a.end(), extra.begin(), extra.end());
@@ -139,9 +140,15 @@ TEST(RenderResume, SignalsStopAfterTheCurrentFrameAndResume) {
   const fs::path dir = fresh_dir("signals");
   const fs::path err = dir.parent_path() / "signals.err";
   // 145 frames of the atrium: far longer than it takes to send the signal.
-  const std::vector<std::string> args = {"render", (kSource / "scenes" / "atrium.yaml").string(),
-                                         (kSource / "paths" / "atrium.yaml").string(), "-o",
-                                         (dir / "f_####.png").string(), "--width", "160", "--height", "90"};
+  const std::vector<std::string> args = {"render",
+                                         (kSource / "scenes" / "atrium.yaml").string(),
+                                         (kSource / "paths" / "atrium.yaml").string(),
+                                         "-o",
+                                         (dir / "f_####.png").string(),
+                                         "--width",
+                                         "160",
+                                         "--height",
+                                         "90"};
   for (const int sig : {SIGINT, SIGTERM}) {
     EXPECT_EQ(interrupt_run(args, dir, sig, err), 128 + sig) << pathcast::testing::read_bytes(err);
     EXPECT_NE(pathcast::testing::read_bytes(err).find("interrupted"), std::string::npos);
@@ -158,8 +165,9 @@ TEST(RenderResume, SignalsStopAfterTheCurrentFrameAndResume) {
     resume.insert(resume.end(), {"--frames", "0-" + std::to_string(done)});
     const auto r = run_pathcast(resume);
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_NE(r.err.find(std::to_string(done) + " of " + std::to_string(done + 1) + " frames already complete"),
-              std::string::npos)
+    EXPECT_NE(
+        r.err.find(std::to_string(done) + " of " + std::to_string(done + 1) + " frames already complete"),
+        std::string::npos)
         << r.err;
     EXPECT_EQ(count_progress_lines(r.err), 1) << r.err;
     fs::remove_all(dir);

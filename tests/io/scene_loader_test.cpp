@@ -1,6 +1,8 @@
 // The scene loader (SPEC §6): every field read into the SceneDescription,
 // every bad field reported at its FILE:LINE:COL with the exit status of
 // SPEC §8 (65 bad data, 66 a missing scene or mesh file).
+#include "io/scene_loader.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -10,7 +12,6 @@
 #include <variant>
 
 #include "expect_error.h"
-#include "io/scene_loader.h"
 #include "scene/geometry.h"
 
 namespace {
@@ -29,7 +30,8 @@ scene::SceneDescription parse(const std::string& text) {
 // A scratch directory for files this test writes, removed at exit.
 fs::path scratch() {
   struct Scratch {
-    fs::path dir = fs::path(PATHCAST_BINARY_DIR) / "tests" / "io" / ("scene_scratch_" + std::to_string(::getpid()));
+    fs::path dir =
+        fs::path(PATHCAST_BINARY_DIR) / "tests" / "io" / ("scene_scratch_" + std::to_string(::getpid()));
     Scratch() { fs::create_directories(dir); }
     ~Scratch() {
       std::error_code ec;
@@ -141,8 +143,8 @@ TEST(SceneLoader, MissingFilesAreNoInput) {
                            ExitCode::NoInput, (scratch() / "nope.yaml").string(), {"cannot open"}));
   const fs::path dir = scratch() / "missing_mesh";
   write(dir / "scene.yaml", "scene: 1\nobjects:\n  - sphere: {radius: 1}\n  - mesh: gone.obj\n");
-  EXPECT_TRUE(throws_error([&] { pathcast::io::load_scene((dir / "scene.yaml").string(), d); }, ExitCode::NoInput,
-                           (dir / "scene.yaml").string() + ":4:11",
+  EXPECT_TRUE(throws_error([&] { pathcast::io::load_scene((dir / "scene.yaml").string(), d); },
+                           ExitCode::NoInput, (dir / "scene.yaml").string() + ":4:11",
                            {"objects[1].mesh", "mesh file not found", (dir / "gone.obj").string().c_str(),
                             "relative to the scene file"}));
   fs::create_directories(dir / "adir");
@@ -155,7 +157,8 @@ TEST(SceneLoader, MissingFilesAreNoInput) {
 TEST(SceneLoader, BrokenMeshIsReportedAtItsObject) {
   const fs::path dir = scratch() / "broken_mesh";
   write(dir / "bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");  // index out of range
-  write(dir / "scene.yaml", "scene: 1\nobjects:\n  - box: {min: [0, 0, 0], max: [1, 1, 1]}\n  - mesh: bad.obj\n");
+  write(dir / "scene.yaml",
+        "scene: 1\nobjects:\n  - box: {min: [0, 0, 0], max: [1, 1, 1]}\n  - mesh: bad.obj\n");
   Diagnostics d;
   const auto s = pathcast::io::load_scene((dir / "scene.yaml").string(), d);
   EXPECT_TRUE(throws_error([&] { scene::build_geometry(s); }, ExitCode::DataError,
@@ -176,7 +179,8 @@ TEST_P(BadScene, ReportsTheFieldAtItsPlace) {
       throws_error([&] { parse(b.text); }, ExitCode::DataError, std::string("s.yaml:") + b.place, {});
   ASSERT_TRUE(r) << b.text;
   const std::string message = r.message();  // the formatted error on success
-  for (const char* w : b.words) EXPECT_NE(message.find(w), std::string::npos) << "'" << w << "' in: " << message;
+  for (const char* w : b.words)
+    EXPECT_NE(message.find(w), std::string::npos) << "'" << w << "' in: " << message;
 }
 
 // Each text differs from a valid scene in exactly one field.
@@ -202,24 +206,36 @@ const Bad kBad[] = {
     {"scene: 1\nrender: {shutter: 0.5}\n", "2:19", {"render.shutter", "motion blur is not available yet"}},
     {"scene: 1\nobjects: {sphere: {radius: 1}}\n", "2:10", {"objects", "a list of objects", "a map"}},
     {"scene: 1\nobjects:\n  - sphere\n", "3:5", {"objects[0]", "expected a map"}},
-    {"scene: 1\nobjects:\n  - color: [1, 1, 1]\n", "3:5", {"objects[0]", "missing shape", "mesh, sphere, box"}},
+    {"scene: 1\nobjects:\n  - color: [1, 1, 1]\n",
+     "3:5",
+     {"objects[0]", "missing shape", "mesh, sphere, box"}},
     {"scene: 1\nobjects:\n  - sphere: {radius: 1}\n    box: {min: [0, 0, 0], max: [1, 1, 1]}\n",
      "4:5",
      {"objects[0]", "two shapes, 'sphere' and 'box'", "exactly one of"}},
     {"scene: 1\nobjects:\n  - sphere: {radius: 1}\n    colour: [1, 0, 0]\n",
      "4:5",
      {"unknown key 'colour'", "did you mean 'color'"}},
-    {"scene: 1\nobjects:\n  - sphere: {center: [0, 0, 0]}\n", "3:13", {"objects[0].sphere", "missing required key 'radius'"}},
-    {"scene: 1\nobjects:\n  - sphere: {radius: 0}\n", "3:22", {"objects[0].sphere.radius", "a radius > 0", "'0'"}},
+    {"scene: 1\nobjects:\n  - sphere: {center: [0, 0, 0]}\n",
+     "3:13",
+     {"objects[0].sphere", "missing required key 'radius'"}},
+    {"scene: 1\nobjects:\n  - sphere: {radius: 0}\n",
+     "3:22",
+     {"objects[0].sphere.radius", "a radius > 0", "'0'"}},
     {"scene: 1\nobjects:\n  - sphere: {radius: 1, center: [0, 1e10, 0]}\n",
      "3:37",
      {"objects[0].sphere.center[1]", "magnitude at most 1e9", "'1e10'"}},
     {"scene: 1\nobjects:\n  - box: {min: [0, 0, 0], max: [1, 0, 1]}\n",
      "3:32",
      {"objects[0].box.max", "max > min on every axis", "[0, 0, 0]", "[1, 0, 1]"}},
-    {"scene: 1\nobjects:\n  - box: {min: [0, 0, 0]}\n", "3:10", {"objects[0].box", "missing required key 'max'"}},
-    {"scene: 1\nobjects:\n  - plane: {normal: [0, 0, 0]}\n", "3:21", {"objects[0].plane.normal", "non-zero direction"}},
-    {"scene: 1\nobjects:\n  - plane: {size: -3}\n", "3:19", {"objects[0].plane.size", "a side length > 0", "'-3'"}},
+    {"scene: 1\nobjects:\n  - box: {min: [0, 0, 0]}\n",
+     "3:10",
+     {"objects[0].box", "missing required key 'max'"}},
+    {"scene: 1\nobjects:\n  - plane: {normal: [0, 0, 0]}\n",
+     "3:21",
+     {"objects[0].plane.normal", "non-zero direction"}},
+    {"scene: 1\nobjects:\n  - plane: {size: -3}\n",
+     "3:19",
+     {"objects[0].plane.size", "a side length > 0", "'-3'"}},
     {"scene: 1\nobjects:\n  - generate: {tower: {}}\n", "3:16", {"unknown key 'tower'", "atrium"}},
     {"scene: 1\nobjects:\n  - generate: {atrium: {triangles: 5000}}\n",
      "3:36",
@@ -249,7 +265,9 @@ const Bad kBad[] = {
     {"scene: 1\nobjects:\n  - plane: {}\n    color: [0.5, -1, 0.5]\n",
      "4:18",
      {"objects[0].color[1]", "colour component >= 0", "'-1'"}},
-    {"scene: 1\nobjects:\n  - plane: {}\n    color: 0.5\n", "4:12", {"objects[0].color", "a list of 3 numbers"}},
+    {"scene: 1\nobjects:\n  - plane: {}\n    color: 0.5\n",
+     "4:12",
+     {"objects[0].color", "a list of 3 numbers"}},
 };
 
 INSTANTIATE_TEST_SUITE_P(Fields, BadScene, ::testing::ValuesIn(kBad));
