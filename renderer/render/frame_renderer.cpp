@@ -1,8 +1,8 @@
 #include "render/frame_renderer.h"
 
-#include <string>
-
 #include <tbb/parallel_for.h>
+
+#include <string>
 
 #include "render/tile_kernel.h"
 
@@ -20,13 +20,14 @@ using kernel::kStage;
 // approximate reciprocals, so the instruction set changes speed, not output.
 using PartFunction = void (*)(const FrameContext&, int, int, int, int, int, int);
 
-__attribute__((flatten)) void part_baseline(const FrameContext& c, int x0, int y0, int x1, int y1, int tx1, int ty1) {
+__attribute__((flatten)) void part_baseline(const FrameContext& c, int x0, int y0, int x1, int y1, int tx1,
+                                            int ty1) {
   kernel::render_part<kernel::StreamSse2>(c, x0, y0, x1, y1, tx1, ty1);
 }
 #if defined(__x86_64__) && defined(__GNUC__)
 #define PATHCAST_X86_KERNELS 1
-__attribute__((flatten, target("avx2"))) void part_avx2(const FrameContext& c, int x0, int y0, int x1, int y1, int tx1,
-                                                        int ty1) {
+__attribute__((flatten, target("avx2"))) void part_avx2(const FrameContext& c, int x0, int y0, int x1, int y1,
+                                                        int tx1, int ty1) {
   kernel::render_part<kernel::StreamSse2>(c, x0, y0, x1, y1, tx1, ty1);
 }
 __attribute__((flatten, target("avx512f,avx512vl,avx512bw,avx512dq,avx2"))) void part_avx512(
@@ -37,10 +38,15 @@ __attribute__((flatten, target("avx512f,avx512vl,avx512bw,avx512dq,avx2"))) void
 
 Kernel supported_kernel(Kernel wanted) {
 #if defined(PATHCAST_X86_KERNELS)
-  __builtin_cpu_init();
-  const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-                      __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
-  const bool avx2 = __builtin_cpu_supports("avx2");
+  static const bool avx512 = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+           __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
+  }();
+  static const bool avx2 = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2");
+  }();
   if ((wanted == Kernel::Auto || wanted == Kernel::Avx512) && avx512) return Kernel::Avx512;
   if (wanted != Kernel::Baseline && avx2) return Kernel::Avx2;
 #else
@@ -52,12 +58,30 @@ Kernel supported_kernel(Kernel wanted) {
 PartFunction part_function(Kernel kernel) {
   switch (supported_kernel(kernel)) {
 #if defined(PATHCAST_X86_KERNELS)
-    case Kernel::Avx512: return &part_avx512;
-    case Kernel::Avx2: return &part_avx2;
+    case Kernel::Avx512:
+      return &part_avx512;
+    case Kernel::Avx2:
+      return &part_avx2;
 #endif
-    default: return &part_baseline;
+    default:
+      return &part_baseline;
   }
 }
+
+// Pins the SSE/AVX rounding and denormal state while a tile renders:
+// flush-to-zero and denormals-are-zero, round to nearest, whatever the
+// calling thread had set. Output does not depend on the caller's FP state,
+// and Embree runs at full speed (it recommends FTZ/DAZ).
+class FloatState {
+ public:
+#if defined(__SSE2__)
+  FloatState() : saved_(_mm_getcsr()) { _mm_setcsr((saved_ & ~0x6000u) | 0x8040u | 0x1f80u); }
+  ~FloatState() { _mm_setcsr(saved_); }
+
+ private:
+  unsigned saved_;
+#endif
+};
 
 void check(bool ok, const std::string& message) {
   if (!ok) throw Error(ExitCode::Internal, "render_frame: " + message);
@@ -69,10 +93,14 @@ Kernel best_kernel() { return supported_kernel(Kernel::Auto); }
 
 std::string_view to_string(Kernel kernel) {
   switch (kernel) {
-    case Kernel::Auto: return "auto";
-    case Kernel::Baseline: return "baseline";
-    case Kernel::Avx2: return "avx2";
-    case Kernel::Avx512: return "avx512";
+    case Kernel::Auto:
+      return "auto";
+    case Kernel::Baseline:
+      return "baseline";
+    case Kernel::Avx2:
+      return "avx2";
+    case Kernel::Avx512:
+      return "avx512";
   }
   return "unknown";
 }
@@ -84,7 +112,8 @@ void render_frame(const EmbreeScene& scene, const path::Pose& pose, const scene:
   check(settings.ao_samples >= 0, "ao_samples must not be negative");
   check(options.tile_size >= 1, "tile size must be at least 1");
   const PinholeCamera camera(pose, settings.width, settings.height);
-  if (film.width != settings.width || film.height != settings.height) film.resize(settings.width, settings.height);
+  if (film.width != settings.width || film.height != settings.height)
+    film.resize(settings.width, settings.height);
 
   FrameContext c{scene.handle(),
                  scene.albedo_table(),
@@ -104,6 +133,7 @@ void render_frame(const EmbreeScene& scene, const path::Pose& pose, const scene:
   const int tiles_x = (settings.width + tile - 1) / tile;
   const int tiles_y = (settings.height + tile - 1) / tile;
   tbb::parallel_for(0, tiles_x * tiles_y, [&](int t) {
+    const FloatState float_state;
     const int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
     const int x1 = std::min(x0 + tile, settings.width), y1 = std::min(y0 + tile, settings.height);
     // Large tiles are staged in parts; part edges are multiples of 4 from
