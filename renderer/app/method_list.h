@@ -1,0 +1,22 @@
+// Comma-separated lists of interpolation methods on the command line
+// (`metrics --orientation slerp,squad`, `compare --methods slerp,squad`,
+// SPEC §8). An unknown or empty name is a usage error (exit 64) listing the
+// valid names; a repeated name is kept once.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "path/keyframes.h"
+
+namespace pathcast::app {
+
+// "a, b ,c" -> {"a", "b", "c"} (items trimmed; empty items kept as "").
+std::vector<std::string> split_list(const std::string& text);
+
+// `option` names the option in messages. An empty text gives an empty list.
+std::vector<path::OrientationMethod> parse_orientation_list(const std::string& option,
+                                                            const std::string& text);
+std::vector<path::PositionMethod> parse_position_list(const std::string& option, const std::string& text);
+
+}  // namespace pathcast::app
