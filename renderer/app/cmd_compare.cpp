@@ -1,0 +1,121 @@
+// pathcast compare SCENE PATH -o DIR [--methods slerp,squad] [render options]
+// (issue 4; SPEC §5, §7, §8): one camera path rendered with two or more
+// orientation methods, composed side by side over a live |ω(t)| graph into
+// DIR/compare.mp4, with plots and the metrics (app/comparison.h).
+//
+// As in `render`, everything a user can get wrong is checked before the
+// scene is built or a file written: the command line (64), the files
+// (65/66), the frames (64), the output directory (73).
+#include <tbb/global_control.h>
+
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/commands.h"
+#include "app/comparison.h"
+#include "app/frame_selection.h"
+#include "app/interrupt.h"
+#include "app/render_options.h"
+#include "base/error.h"
+#include "io/diagnostics.h"
+#include "io/path_loader.h"
+#include "io/scene_loader.h"
+
+namespace pathcast::app {
+
+namespace {
+
+struct CompareOptions {
+  std::string scene, path, dir, methods;
+  RenderOptions r;
+};
+
+int run_compare(const CompareOptions& o) {
+  const RenderOptions& r = o.r;
+  // 1. The command line alone (64).
+  const auto methods = parse_comparison_methods(o.methods);
+  if (!r.orientation.empty())
+    throw_usage_error("--orientation: compare renders every method of --methods (e.g. --methods " +
+                      r.orientation + ",squad)");
+  const int threads = threads_option(r);
+  const auto position = position_option(r);
+
+  // 2. The input files (65, 66).
+  io::Diagnostics diagnostics;
+  const scene::SceneDescription description = io::load_scene(o.scene, diagnostics);
+  const path::PathSpec spec = io::load_camera_path(o.path, diagnostics);
+  diagnostics.print(stderr);
+
+  ComparisonRequest request;
+  request.spec = spec;
+  request.path_name = o.path;
+  request.methods = methods;
+  request.position = position.value_or(spec.position);
+  request.settings = apply_image_options(r, description.render);
+  request.dir = o.dir;
+  request.force = r.force;
+  request.progress = r.quiet ? ProgressMode::Quiet : ProgressMode::Auto;
+  const path::CameraPath probe(spec, methods.front(), request.position);
+  if (auto range = frames_option(r)) request.frames = parse_frame_range(*range, probe.frame_count());
+  const ComparisonJob job(std::move(request));  // 64, 73
+
+  // 3. The scene, built once for every method.
+  const StopOnSignals stop;
+  std::optional<tbb::global_control> limit;
+  if (threads > 0)
+    limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  const render::EmbreeScene scene(description);
+  if (scene.stats().degenerate_dropped > 0)
+    std::fprintf(stderr, "pathcast: %s: warning: dropped %zu degenerate (zero-area) triangles\n",
+                 o.scene.c_str(), scene.stats().degenerate_dropped);
+  const ComparisonResult result = job.run(scene);
+  if (result.stop_signal != 0) {
+    std::fprintf(stderr, "pathcast compare: interrupted after %d frames; run the same command again to resume\n",
+                 result.rendered);
+    return StopOnSignals::exit_status(result.stop_signal);
+  }
+  if (!r.quiet)
+    std::fprintf(stderr, "pathcast compare: %d frames rendered, %d composed in %.1fs; video %s\n",
+                 result.rendered, result.composed, result.seconds, result.video.c_str());
+  return std::fflush(stdout) == 0 ? 0 : static_cast<int>(ExitCode::CantCreate);
+}
+
+}  // namespace
+
+Command add_compare_command(CLI::App& cli) {
+  auto o = std::make_shared<CompareOptions>();
+  CLI::App* sub = cli.add_subcommand(
+      "compare", "Render a path with several orientation methods side by side (video, plots, metrics)");
+  sub->add_option("SCENE", o->scene, "scene file (YAML; see scenes/*.yaml)")->required();
+  sub->add_option("PATH", o->path, "camera path file (YAML; see paths/*.yaml)")->required();
+  sub->add_option("-o,--output", o->dir, "output directory")->required();
+  sub->add_option("--methods", o->methods,
+                  "orientation methods to compare, comma-separated, two or more (default slerp,squad)");
+  add_image_options(*sub, o->r);
+  // Of the frame options only those that make sense for one composed video.
+  RenderOptions& r = o->r;
+  r.frames_opt = sub->add_option("--frames", r.frames,
+                                 "frames to render and compose, 0-based: 0-99, 0-99:2, 0..9, 3,7,12 "
+                                 "(default: all; the video then holds only these)");
+  r.threads_opt = sub->add_option("--threads", r.threads, "ray-casting threads (default: all cores)");
+  sub->add_flag("--force", r.force, "re-render and re-compose frames whose files already exist");
+  sub->add_flag("--quiet,-q", r.quiet, "no progress output");
+  sub->footer(
+      "Writes into DIR: compare.mp4 (the methods side by side over a graph of the angular speed\n"
+      "|w(t)| with a cursor at the current frame), compare/frame_####.png (its frames),\n"
+      "<method>/frame_####.png (each method's frames), angular_speed.svg/.png, angular_accel.svg/.png,\n"
+      "path_topdown.svg/.png and metrics.json; prints the metrics table. Every method uses the same\n"
+      "position interpolation (--position, default the path file's), so only the orientation differs.\n"
+      "Complete frames are skipped, so an interrupted run resumes; --force re-renders.\n"
+      "\n"
+      "Example:\n"
+      "  pathcast compare scenes/atrium.yaml paths/atrium.yaml -o out/compare --width 480 --height 270\n"
+      "\n"
+      "Exit status: 0 ok, 64 bad command line, 65 bad scene/path data, 66 input file missing,\n"
+      "73 output cannot be written, 130/143 interrupted.\n");
+  return {sub, [o] { return run_compare(*o); }};
+}
+
+}  // namespace pathcast::app

@@ -1,0 +1,231 @@
+#include "app/comparison.h"
+
+#include <OpenImageIO/imageio.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <chrono>
+#include <set>
+#include <string>
+
+#include "app/interrupt.h"
+#include "app/method_list.h"
+#include "app/metrics_table.h"
+#include "base/error.h"
+#include "io/atomic_file.h"
+#include "io/compose_frame.h"
+#include "io/plot_output.h"
+#include "io/plot_raster.h"
+#include "io/video.h"
+#include "path/metrics.h"
+
+namespace pathcast::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string method_name(path::OrientationMethod m) { return std::string(path::to_string(m)); }
+
+// A method's frame, read back exactly as written (8-bit sRGB RGB), so the
+// composed panel is the method's frame bit for bit outside its label box.
+OIIO::ImageBuf read_panel(const fs::path& file, int width, int height) {
+  auto in = OIIO::ImageInput::open(file.string());
+  if (!in) throw Error(ExitCode::NoInput, "cannot read frame " + file.string() + ": " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width != width || spec.height != height || spec.nchannels < 3)
+    throw Error(ExitCode::DataError, file.string() + ": expected a " + std::to_string(width) + "x" +
+                                         std::to_string(height) + " RGB frame, found " +
+                                         std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                                         " with " + std::to_string(spec.nchannels) +
+                                         " channels (left by another run? --force re-renders)");
+  OIIO::ImageBuf buf(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8));
+  if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, buf.localpixels()))
+    throw Error(ExitCode::NoInput, "cannot read frame " + file.string() + ": " + in->geterror());
+  return buf;
+}
+
+// Resume must not mix sizes: a complete frame left by a run at another size
+// would be skipped and then fail to compose. One header per method tells.
+void check_complete_frames_fit(const RenderRequest& render, const FramePlan& plan) {
+  if (plan.complete.empty()) return;
+  const fs::path file = render.output->video_source(plan.complete.front());
+  auto in = OIIO::ImageInput::open(file.string());
+  if (!in) return;  // unreadable: composing reports it with the reason
+  if (in->spec().width != render.settings.width || in->spec().height != render.settings.height)
+    throw_usage_error(file.string() + " is " + std::to_string(in->spec().width) + "x" +
+                      std::to_string(in->spec().height) + ", but this comparison renders " +
+                      std::to_string(render.settings.width) + "x" + std::to_string(render.settings.height) +
+                      ": use --force to re-render, or another output directory");
+}
+
+io::MetricsReport measure(const ComparisonRequest& request, const std::vector<RenderRequest>& renders) {
+  io::MetricsReport report;
+  report.path = request.path_name;
+  const path::CameraPath& first = renders.front().camera;
+  report.duration = first.end_time() - first.start_time();
+  report.keys = static_cast<int>(request.spec.keys.size());
+  for (const RenderRequest& r : renders) report.orientation.push_back(path::orientation_metrics(r.camera));
+  // One position method for all: its metrics once.
+  report.position.push_back(path::position_metrics(first));
+  return report;
+}
+
+void write_metrics_json(const io::MetricsReport& report, const path::CameraPath& camera, const fs::path& file) {
+  nlohmann::ordered_json doc = io::to_json(report);
+  doc["key_times"] = path::interior_key_times(camera);  // the times of omega_jumps / velocity_jumps
+  const std::string text = doc.dump(2) + "\n";
+  io::write_file_atomically(file, {reinterpret_cast<const unsigned char*>(text.data()), text.size()});
+}
+
+}  // namespace
+
+std::vector<path::OrientationMethod> default_comparison_methods() {
+  return {path::OrientationMethod::Slerp, path::OrientationMethod::Squad};
+}
+
+std::vector<path::OrientationMethod> parse_comparison_methods(const std::string& text) {
+  if (text.empty()) return default_comparison_methods();
+  auto methods = parse_orientation_list("--methods", text);
+  if (methods.size() < 2)
+    throw_usage_error("--methods: expected two or more different orientation methods to compare, found '" +
+                      text + "' (valid: slerp, squad, squad-uniform; e.g. --methods slerp,squad)");
+  return methods;
+}
+
+ComparisonJob::ComparisonJob(ComparisonRequest request)
+    : request_(std::move(request)), composed_((request_.dir / "compare" / "frame_####.png").string()) {
+  const ComparisonRequest& r = request_;
+  std::set<path::OrientationMethod> distinct(r.methods.begin(), r.methods.end());
+  if (r.methods.size() < 2 || distinct.size() != r.methods.size())
+    throw_usage_error("--methods: expected two or more different orientation methods to compare");
+  if (r.position == path::PositionMethod::Lagrange && r.spec.loop)
+    throw_usage_error("--position lagrange cannot close a loop (it is one polynomial through all keys); " +
+                      r.path_name + " has 'loop: true'");
+  for (path::OrientationMethod m : r.methods) {
+    path::CameraPath camera(r.spec, m, r.position);
+    std::vector<int> frames = r.frames.empty() ? all_frames(camera) : r.frames;
+    for (int k : frames)
+      if (k < 0 || k >= camera.frame_count())
+        throw_usage_error("frame " + std::to_string(k) + " is outside the path's frames 0-" +
+                          std::to_string(camera.frame_count() - 1));
+    renders_.push_back(RenderRequest{std::move(camera), r.settings, std::move(frames),
+                                     io::OutputPattern((r.dir / method_name(m) / "frame_####.png").string()),
+                                     r.force, std::nullopt, r.progress});
+    check_outputs_writable(renders_.back());
+  }
+  // The composed frames and the video, checked like any render output.
+  check_outputs_writable(RenderRequest{renders_.front().camera, r.settings, renders_.front().frames, composed_,
+                                       false, r.dir / "compare.mp4", r.progress});
+}
+
+fs::path ComparisonJob::composed_frame(int frame) const { return composed_.path(frame, io::ImageFormat::Png); }
+
+ComparisonResult ComparisonJob::run(const render::EmbreeScene& scene) const {
+  const auto start = Clock::now();
+  const ComparisonRequest& r = request_;
+  const bool quiet = r.progress == ProgressMode::Quiet;
+  const std::vector<int>& frames = renders_.front().frames;
+  ComparisonResult result;
+
+  // 1. The numbers and the plots first: cheap, and there even if the render is stopped.
+  result.metrics = measure(r, renders_);
+  std::vector<io::NamedPath> named;
+  for (std::size_t i = 0; i < renders_.size(); ++i) named.push_back({method_name(r.methods[i]), renders_[i].camera});
+  write_metrics_json(result.metrics, renders_.front().camera, r.dir / "metrics.json");
+  io::write_angular_speed_plot(named, r.dir / "angular_speed");
+  io::write_angular_accel_plot(named, r.dir / "angular_accel");
+  io::write_topdown_plot(named, r.dir / "path_topdown");
+
+  // 2. Each method's frames (resumable). A composed frame is redone when any
+  //    of its panels was rendered now.
+  std::set<int> fresh;
+  for (std::size_t i = 0; i < renders_.size(); ++i) {
+    const RenderRequest& render = renders_[i];
+    const FramePlan plan = plan_frames(render);
+    check_complete_frames_fit(render, plan);
+    remove_stale_temporaries(render);
+    if (!quiet)
+      std::fprintf(stderr, "pathcast compare: %s: %zu frames to render at %dx%d%s\n", named[i].name.c_str(),
+                   plan.to_render.size(), render.settings.width, render.settings.height,
+                   plan.complete.empty()
+                       ? ""
+                       : (", " + std::to_string(plan.complete.size()) + " complete (skipped)").c_str());
+    const JobResult job = plan.to_render.empty() ? JobResult{} : render_frames(scene, render, plan);
+    result.rendered += job.rendered;
+    fresh.insert(plan.to_render.begin(), plan.to_render.begin() + job.rendered);
+    if (job.stop_signal != 0 || StopOnSignals::requested() != 0) {
+      remove_stale_temporaries(render);
+      result.stop_signal = job.stop_signal != 0 ? job.stop_signal : StopOnSignals::requested();
+      result.seconds = seconds_since(start);
+      return result;
+    }
+  }
+
+  // 3. Composition, on all cores (compose() is const and stateless).
+  const io::ComparisonComposer composer(named, r.settings.width, r.settings.height);
+  std::vector<int> to_compose;
+  std::vector<fs::path> finals;
+  for (int k : frames) {
+    finals.push_back(composed_frame(k));
+    if (r.force || fresh.count(k) || !io::final_exists(composed_frame(k))) to_compose.push_back(k);
+  }
+  io::remove_stale_temporaries(finals);
+  if (!quiet)
+    std::fprintf(stderr, "pathcast compare: composing %zu frames of %dx%d\n", to_compose.size(),
+                 composer.width(), composer.height());
+  std::atomic<int> composed{0};
+  {
+    Progress progress(static_cast<int>(to_compose.size()), r.progress);
+    tbb::parallel_for(std::size_t{0}, to_compose.size(), [&](std::size_t i) {
+      if (StopOnSignals::requested() != 0) return;
+      const int k = to_compose[i];
+      const auto t0 = Clock::now();
+      std::vector<OIIO::ImageBuf> panels;
+      std::vector<const OIIO::ImageBuf*> pointers;
+      panels.reserve(renders_.size());
+      for (const RenderRequest& render : renders_)
+        panels.push_back(read_panel(render.output->video_source(k), r.settings.width, r.settings.height));
+      for (const OIIO::ImageBuf& p : panels) pointers.push_back(&p);
+      const OIIO::ImageBuf frame = composer.compose(pointers, renders_.front().camera.frame_time(k));
+      const double compose_seconds = seconds_since(t0);
+      const auto t1 = Clock::now();
+      io::write_file_atomically(composed_frame(k), io::encode_png(frame));
+      progress.frame_done(compose_seconds, seconds_since(t1));
+      ++composed;
+    });
+  }
+  result.composed = composed.load();
+  if (StopOnSignals::requested() != 0) {
+    io::remove_stale_temporaries(finals);
+    result.stop_signal = StopOnSignals::requested();
+    result.seconds = seconds_since(start);
+    return result;
+  }
+
+  // 4. The video, at the path's frame rate.
+  result.video = r.dir / "compare.mp4";
+  io::VideoSettings video;
+  video.fps = renders_.front().camera.fps();
+  io::encode_video(finals, result.video, video);
+
+  // 5. The table.
+  if (r.table) {
+    print_metrics_table(r.table, result.metrics, key_labels(renders_.front().camera, result.metrics.keys));
+    std::fflush(r.table);
+  }
+  result.seconds = seconds_since(start);
+  return result;
+}
+
+ComparisonResult run_comparison(const render::EmbreeScene& scene, ComparisonRequest request) {
+  return ComparisonJob(std::move(request)).run(scene);
+}
+
+}  // namespace pathcast::app
