@@ -4,6 +4,7 @@
 // default 640×360 (SPEC §8).
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -11,6 +12,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/comparison.h"
 #include "app/demo_assets.h"
 #include "app/interrupt.h"
 #include "app/render_job.h"
@@ -75,13 +77,29 @@ int run_demo(const DemoOptions& o) {
   }
   encode_job_video(request);
 
-  // The Slerp-vs-Squad comparison of the same path (issue 4) is added here:
-  // it renders the other orientation method(s) on the same `scene` (built
-  // once) and composes DIR/compare.mp4.
+  // The Slerp-vs-Squad comparison of the same path (issue 4) on the same
+  // `scene`, into DIR/compare/, at half the demo's size per panel.
+  ComparisonRequest comparison;
+  comparison.spec = spec;
+  comparison.path_name = kDemoPathName;
+  comparison.methods = default_comparison_methods();
+  comparison.position = spec.position;
+  comparison.settings = settings;
+  comparison.settings.width = std::max(32, o.width / 2);
+  comparison.settings.height = std::max(18, o.height / 2);
+  comparison.dir = dir / "compare";
+  comparison.force = true;
+  comparison.progress = request.progress;
+  const ComparisonResult compared = run_comparison(scene, std::move(comparison));
+  if (compared.stop_signal != 0) {
+    std::fprintf(stderr, "pathcast demo: interrupted during the comparison\n");
+    return StopOnSignals::exit_status(compared.stop_signal);
+  }
 
   if (!o.quiet)
-    std::fprintf(stderr, "pathcast demo: %d frames in %.1fs (render %.1fs); video %s\n", result.rendered,
-                 result.seconds, result.render_seconds, request.video->c_str());
+    std::fprintf(stderr, "pathcast demo: %d frames in %.1fs (render %.1fs); video %s; comparison %s in %.1fs\n",
+                 result.rendered, result.seconds, result.render_seconds, request.video->c_str(),
+                 compared.video.c_str(), compared.seconds);
   return 0;
 }
 
@@ -97,7 +115,9 @@ Command add_demo_command(CLI::App& cli) {
   o->threads_opt = sub->add_option("--threads", o->threads, "ray-casting threads (default: all cores)");
   sub->add_flag("--quiet,-q", o->quiet, "no progress output");
   sub->footer(
-      "Writes DIR/frame_0000.png ... and DIR/demo.mp4. The scene and path are the same as\n"
+      "Writes DIR/frame_0000.png ... and DIR/demo.mp4, then the Slerp-vs-Squad comparison at half\n"
+      "size per panel into DIR/compare/ (compare.mp4, plots, metrics.json; see `pathcast compare`).\n"
+      "The scene and path are the same as\n"
       "scenes/atrium.yaml and paths/atrium.yaml: render them yourself with, e.g.,\n"
       "  pathcast render scenes/atrium.yaml paths/atrium.yaml -o out/atrium/frame_####.exr --png\n");
   return {sub, [o] { return run_demo(*o); }};
