@@ -241,7 +241,8 @@ TEST_F(CompareCli, VideoPanelsMetricsPlotsAndResume) {
   };
   EXPECT_EQ(named_elements("angular_speed", "polyline", "series"), names);
   EXPECT_EQ(named_elements("angular_accel", "polyline", "series"), names);
-  EXPECT_EQ(named_elements("path_topdown", "g", "arrows"), names);
+  EXPECT_EQ(named_elements("path_topdown", "g", "arrows"),
+            std::vector<std::string>({"slerp view", "squad view", "squad-uniform view"}));
 
   // 5. Resume: the same command renders and composes nothing, and keeps
   //    the frames byte for byte.
