@@ -39,9 +39,12 @@ TEST(RenderDemo, WritesEveryFrameAndTheVideo) {
   const int frames = camera.frame_count();
   ASSERT_GT(frames, 100);
   const auto files = pathcast::testing::list_dir(dir);
-  ASSERT_EQ(files.size(), static_cast<std::size_t>(frames) + 1) << "frames and demo.mp4";
-  EXPECT_EQ(files.front(), "demo.mp4");
-  EXPECT_EQ(files[1], "frame_0000.png");
+  ASSERT_EQ(files.size(), static_cast<std::size_t>(frames) + 2) << "compare/, demo.mp4 and the frames";
+  EXPECT_EQ(files[0], "compare");
+  EXPECT_EQ(files[1], "demo.mp4");
+  EXPECT_EQ(files[2], "frame_0000.png");
+  // The Slerp-vs-Squad comparison (issue 4; its own tests are compare_test.cpp).
+  EXPECT_EQ(pathcast::testing::video_frame_count(dir / "compare" / "compare.mp4"), frames);
   EXPECT_EQ(pathcast::testing::video_frame_count(dir / "demo.mp4"), frames);
   const auto last = pathcast::testing::read_image(dir / files.back());
   ASSERT_TRUE(last.ok()) << last.error;
