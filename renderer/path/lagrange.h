@@ -3,6 +3,7 @@
 // form, plus the lecture's Vandermonde solve that the tests compare with it.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -12,15 +13,22 @@ namespace pathcast::path {
 std::vector<double> barycentric_weights(const std::vector<double>& nodes);
 
 // The interpolant at x (second barycentric form); exactly values[j] at nodes[j].
+// Every term is scaled by d_k = x − x_k of the nearest node k (a common
+// factor, it cancels): c_j = w_j·d_k/(x − x_j), so |d_k/(x − x_j)| <= 1 and
+// no term overflows however close x is to a node (w_j/d alone is ±inf for
+// x within ~1e-308·|w_j| of x_j, and inf/inf is NaN).
 template <class V>
 V barycentric_eval(const std::vector<double>& nodes, const std::vector<double>& weights,
                    const std::vector<V>& values, double x) {
+  std::size_t k = 0;
+  for (std::size_t j = 1; j < nodes.size(); ++j)
+    if (std::abs(x - nodes[j]) < std::abs(x - nodes[k])) k = j;
+  const double dk = x - nodes[k];
+  if (dk == 0.0) return values[k];
   V num(0.0);
   double den = 0.0;
   for (std::size_t j = 0; j < nodes.size(); ++j) {
-    const double d = x - nodes[j];
-    if (d == 0.0) return values[j];
-    const double c = weights[j] / d;
+    const double c = j == k ? weights[k] : weights[j] * (dk / (x - nodes[j]));
     num = num + c * values[j];
     den += c;
   }

@@ -60,3 +60,22 @@ TEST(Lagrange, RepeatedNodesAreRejected) {
   EXPECT_THROW(barycentric_weights({0.0, 1.0, 1.0}), std::invalid_argument);
   EXPECT_THROW(vandermonde_coefficients({0.0, 1.0, 1.0}, {1, 2, 3}), std::invalid_argument);
 }
+
+TEST(Lagrange, FiniteAndContinuousNextToANode) {
+  // w_j/(x − x_j) alone overflows to ±inf within ~1e-308 of a node and
+  // inf/inf is NaN (found by fuzz_path_loader at t = 4.9e-324 on a 2-key
+  // path); the interpolant must stay finite and tend to the node's value.
+  const std::vector<double> x{0.0, 1.0, 3.0}, y{2.0, -1.0, 5.0};
+  const auto w = barycentric_weights(x);
+  for (double node : x)
+    for (double dir : {-1.0, 1.0})
+      for (double off : {4.9e-324, 1e-310, 1e-300, 1e-200}) {
+        const double t = node + dir * off;
+        if (t == node) continue;  // rounded back onto the node
+        const double v = barycentric_eval(x, w, y, t);
+        ASSERT_TRUE(std::isfinite(v)) << t;
+        EXPECT_NEAR(v, barycentric_eval(x, w, y, node), 1e-12) << t;
+      }
+  const double tiny = std::nextafter(0.0, 1.0);
+  EXPECT_EQ(barycentric_eval(x, w, y, tiny), 2.0);
+}
