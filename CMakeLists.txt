@@ -10,6 +10,9 @@ endif()
 
 option(PATHCAST_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PATHCAST_BUILD_BENCH "Build the benchmark programs" ON)
+# fuzz/: libFuzzer targets with clang (the `fuzz` preset), replay drivers
+# over the seed corpus with other compilers (the `asan` preset).
+option(PATHCAST_BUILD_FUZZERS "Build the fuzz targets" OFF)
 
 # Determinism: no fast-math, no fused multiply-add contraction (results must
 # not depend on what the compiler chose to fuse).
@@ -46,11 +49,18 @@ add_subdirectory(renderer/render)
 add_subdirectory(renderer/io)
 add_subdirectory(renderer/app)
 
-if(PATHCAST_BUILD_TESTS)
+if(PATHCAST_BUILD_TESTS OR PATHCAST_BUILD_FUZZERS)
   enable_testing()
+endif()
+
+if(PATHCAST_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+if(PATHCAST_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 if(PATHCAST_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)

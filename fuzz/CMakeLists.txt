@@ -1,0 +1,47 @@
+# Fuzz targets (issue 7): libFuzzer with clang (the `fuzz` preset), or, with
+# any other compiler, the same targets linked to replay_main.cpp, which runs
+# every seed and regression input once (the `asan` preset does this under
+# ASan/UBSan with g++).
+#
+#   cmake --preset fuzz && cmake --build --preset fuzz
+#   build-fuzz/fuzz/fuzz_path_loader -dict=fuzz/dict/camera_path.dict \
+#       -max_total_time=60 build-fuzz/corpus/path_loader paths tests/data/paths
+#
+# The first corpus directory is where libFuzzer writes new inputs; the source
+# directories after it are only read.
+set(seed_dirs
+  ${PROJECT_SOURCE_DIR}/paths
+  ${PROJECT_SOURCE_DIR}/tests/data/paths/good
+  ${PROJECT_SOURCE_DIR}/tests/data/paths/bad)
+
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(use_libfuzzer ON)
+else()
+  set(use_libfuzzer OFF)
+endif()
+
+# pathcast_fuzzer(NAME SEEDS dir...): fuzz/NAME.cpp against the io module; a
+# ctest test runs it over its seeds and its regression inputs fuzz/corpus/NAME.
+function(pathcast_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "SEEDS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE pathcast_io)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  if(use_libfuzzer)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    # -runs=0: execute the given corpus once, generate nothing.
+    set(mode -runs=0)
+  else()
+    target_sources(${name} PRIVATE replay_main.cpp)
+    set(mode)
+  endif()
+  set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  if(EXISTS ${regressions})
+    list(APPEND ARG_SEEDS ${regressions})
+  endif()
+  add_test(NAME ${name}_seeds COMMAND ${name} ${mode} ${ARG_SEEDS})
+  set_tests_properties(${name}_seeds PROPERTIES LABELS fuzz)
+endfunction()
+
+pathcast_fuzzer(fuzz_path_loader SEEDS ${seed_dirs})
+pathcast_fuzzer(fuzz_yaml SEEDS ${seed_dirs})

@@ -1,0 +1,64 @@
+// Shared by the fuzz targets: what counts as a finding.
+//
+// Bad input must end in a pathcast::Error — one line, a data or input exit
+// status (SPEC §8). Anything else (another exception, a multi-line message,
+// a broken invariant) is a finding: the target prints it and aborts, which
+// libFuzzer (and the replay driver) records as a crash with the input saved.
+#pragma once
+
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+
+#include "base/error.h"
+
+namespace pathcast::fuzz {
+
+[[noreturn]] inline void finding(const std::string& what) {
+  std::fprintf(stderr, "FUZZ FINDING: %s\n", what.c_str());
+  std::fflush(stderr);
+  std::abort();
+}
+
+#define PATHCAST_FUZZ_CHECK(cond, what)                                                        \
+  do {                                                                                         \
+    if (!(cond))                                                                               \
+      ::pathcast::fuzz::finding(std::string(__FILE__ ":") + std::to_string(__LINE__) + ": " + \
+                                (what) + " [" #cond "]");                                      \
+  } while (0)
+
+// The expected outcome of bad input: exit status 65 (data) or 66 (input), a
+// message on one line (SPEC §8: "one line each") that names a place when it
+// has one.
+inline void check_user_error(const Error& e) {
+  const std::string line = e.formatted();
+  PATHCAST_FUZZ_CHECK(e.code() == ExitCode::DataError || e.code() == ExitCode::NoInput,
+                      "unexpected exit status " + std::to_string(static_cast<int>(e.code())) + ": " + line);
+  PATHCAST_FUZZ_CHECK(!e.message().empty(), "empty error message");
+  PATHCAST_FUZZ_CHECK(line.find('\n') == std::string::npos && line.find('\r') == std::string::npos,
+                      "error message is not one line: " + line);
+  PATHCAST_FUZZ_CHECK(line.size() < 4096, "error message of " + std::to_string(line.size()) + " bytes");
+  const SourceMark& m = e.where();
+  PATHCAST_FUZZ_CHECK(m.line >= 0 && m.column >= 0 && (m.line > 0) == (m.column > 0),
+                      "bad source mark in: " + line);
+}
+
+// Runs `f`; a pathcast::Error is checked and swallowed (bad input, rejected
+// properly), any other exception is a finding. Returns whether `f` finished.
+template <class F>
+bool accepts(const char* what, F&& f) {
+  try {
+    f();
+    return true;
+  } catch (const Error& e) {
+    check_user_error(e);
+  } catch (const std::exception& e) {
+    finding(std::string(what) + ": foreign exception escaped: " + e.what());
+  } catch (...) {
+    finding(std::string(what) + ": non-standard exception escaped");
+  }
+  return false;
+}
+
+}  // namespace pathcast::fuzz
