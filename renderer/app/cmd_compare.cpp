@@ -72,7 +72,8 @@ int run_compare(const CompareOptions& o) {
                  o.scene.c_str(), scene.stats().degenerate_dropped);
   const ComparisonResult result = job.run(scene);
   if (result.stop_signal != 0) {
-    std::fprintf(stderr, "pathcast compare: interrupted after %d frames; run the same command again to resume\n",
+    std::fprintf(stderr,
+                 "pathcast compare: interrupted after %d frames; run the same command again to resume\n",
                  result.rendered);
     return StopOnSignals::exit_status(result.stop_signal);
   }

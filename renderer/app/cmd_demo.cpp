@@ -1,7 +1,8 @@
 // pathcast demo [-o DIR]: the README's first command. The embedded atrium
 // and flythrough (demo_assets.h) rendered as DIR/frame_####.png and encoded
 // to DIR/demo.mp4 — no input files, well under a minute on two cores at the
-// default 640×360 (SPEC §8).
+// default 640×360 (SPEC §8) — then the Slerp-vs-Squad comparison of the same
+// path at half size per panel into DIR/compare/ (app/comparison.h, issue 4).
 #include <tbb/global_control.h>
 
 #include <algorithm>
@@ -97,7 +98,8 @@ int run_demo(const DemoOptions& o) {
   }
 
   if (!o.quiet)
-    std::fprintf(stderr, "pathcast demo: %d frames in %.1fs (render %.1fs); video %s; comparison %s in %.1fs\n",
+    std::fprintf(stderr,
+                 "pathcast demo: %d frames in %.1fs (render %.1fs); video %s; comparison %s in %.1fs\n",
                  result.rendered, result.seconds, result.render_seconds, request.video->c_str(),
                  compared.video.c_str(), compared.seconds);
   return 0;

@@ -77,7 +77,8 @@ io::MetricsReport measure(const ComparisonRequest& request, const std::vector<Re
   return report;
 }
 
-void write_metrics_json(const io::MetricsReport& report, const path::CameraPath& camera, const fs::path& file) {
+void write_metrics_json(const io::MetricsReport& report, const path::CameraPath& camera,
+                        const fs::path& file) {
   nlohmann::ordered_json doc = io::to_json(report);
   doc["key_times"] = path::interior_key_times(camera);  // the times of omega_jumps / velocity_jumps
   const std::string text = doc.dump(2) + "\n";
@@ -121,11 +122,13 @@ ComparisonJob::ComparisonJob(ComparisonRequest request)
     check_outputs_writable(renders_.back());
   }
   // The composed frames and the video, checked like any render output.
-  check_outputs_writable(RenderRequest{renders_.front().camera, r.settings, renders_.front().frames, composed_,
-                                       false, r.dir / "compare.mp4", r.progress});
+  check_outputs_writable(RenderRequest{renders_.front().camera, r.settings, renders_.front().frames,
+                                       composed_, false, r.dir / "compare.mp4", r.progress});
 }
 
-fs::path ComparisonJob::composed_frame(int frame) const { return composed_.path(frame, io::ImageFormat::Png); }
+fs::path ComparisonJob::composed_frame(int frame) const {
+  return composed_.path(frame, io::ImageFormat::Png);
+}
 
 ComparisonResult ComparisonJob::run(const render::EmbreeScene& scene) const {
   const auto start = Clock::now();
@@ -137,7 +140,8 @@ ComparisonResult ComparisonJob::run(const render::EmbreeScene& scene) const {
   // 1. The numbers and the plots first: cheap, and there even if the render is stopped.
   result.metrics = measure(r, renders_);
   std::vector<io::NamedPath> named;
-  for (std::size_t i = 0; i < renders_.size(); ++i) named.push_back({method_name(r.methods[i]), renders_[i].camera});
+  for (std::size_t i = 0; i < renders_.size(); ++i)
+    named.push_back({method_name(r.methods[i]), renders_[i].camera});
   write_metrics_json(result.metrics, renders_.front().camera, r.dir / "metrics.json");
   io::write_angular_speed_plot(named, r.dir / "angular_speed");
   io::write_angular_accel_plot(named, r.dir / "angular_accel");

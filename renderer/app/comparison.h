@@ -34,12 +34,12 @@ struct ComparisonRequest {
   std::string path_name;                         // the path file as named by the user (metrics.json "path")
   std::vector<path::OrientationMethod> methods;  // two or more, distinct; one panel each, in order
   path::PositionMethod position = path::PositionMethod::Bezier;  // the same for every method
-  scene::RenderSettings settings;                // panel size = settings.width × settings.height
-  std::vector<int> frames;                       // ascending frame numbers; empty: every frame of the path
+  scene::RenderSettings settings;  // panel size = settings.width × settings.height
+  std::vector<int> frames;         // ascending frame numbers; empty: every frame of the path
   std::filesystem::path dir;
-  bool force = false;                        // re-render and re-compose frames complete on disk
+  bool force = false;                          // re-render and re-compose frames complete on disk
   ProgressMode progress = ProgressMode::Auto;  // Quiet also silences the status lines
-  std::FILE* table = stdout;                 // where the metrics table goes; nullptr: nowhere
+  std::FILE* table = stdout;                   // where the metrics table goes; nullptr: nowhere
 };
 
 struct ComparisonResult {

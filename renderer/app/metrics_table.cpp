@@ -56,7 +56,8 @@ std::vector<std::string> key_labels(const path::CameraPath& path, int keys) {
   return labels;
 }
 
-void print_metrics_table(std::FILE* out, const io::MetricsReport& report, const std::vector<std::string>& keys) {
+void print_metrics_table(std::FILE* out, const io::MetricsReport& report,
+                         const std::vector<std::string>& keys) {
   std::fprintf(out, "%s: %d keys, %g s\n\n", report.path.c_str(), report.keys, report.duration);
   std::vector<std::string> columns;
   for (const auto& m : report.orientation) columns.emplace_back(path::to_string(m.method));

@@ -17,6 +17,7 @@ namespace pathcast::app {
 // (on a loop key 0, at the seam, comes first).
 std::vector<std::string> key_labels(const path::CameraPath& path, int keys);
 
-void print_metrics_table(std::FILE* out, const io::MetricsReport& report, const std::vector<std::string>& keys);
+void print_metrics_table(std::FILE* out, const io::MetricsReport& report,
+                         const std::vector<std::string>& keys);
 
 }  // namespace pathcast::app

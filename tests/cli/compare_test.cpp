@@ -76,9 +76,11 @@ Rgb8 read_rgb8(const fs::path& file) {
 
 // ffprobe's view of the first video stream, decoding every frame.
 nlohmann::json probe(const fs::path& video) {
-  const std::string command = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                              "stream=width,height,nb_read_frames,codec_name,pix_fmt:format=duration "
-                              "-of json '" + video.string() + "' 2>/dev/null";
+  const std::string command =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=width,height,nb_read_frames,codec_name,pix_fmt:format=duration "
+      "-of json '" +
+      video.string() + "' 2>/dev/null";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(::popen(command.c_str(), "r"), ::pclose);
   if (!pipe) return {};
   std::string text;
@@ -107,19 +109,30 @@ class CompareCli : public ::testing::Test {
 
 TEST_F(CompareCli, VideoPanelsMetricsPlotsAndResume) {
   const fs::path out = dir_ / "out";
-  const std::vector<std::string> args = {"compare", scene_file().string(), path_file_.string(), "-o",
-                                         out.string(), "--methods", "slerp,squad,squad-uniform", "--width",
-                                         std::to_string(kW), "--height", std::to_string(kH), "--spp", "1",
-                                         "--threads", "2"};
+  const std::vector<std::string> args = {"compare",
+                                         scene_file().string(),
+                                         path_file_.string(),
+                                         "-o",
+                                         out.string(),
+                                         "--methods",
+                                         "slerp,squad,squad-uniform",
+                                         "--width",
+                                         std::to_string(kW),
+                                         "--height",
+                                         std::to_string(kH),
+                                         "--spp",
+                                         "1",
+                                         "--threads",
+                                         "2"};
   const RunResult run = run_pathcast(args);
   ASSERT_EQ(run.status, 0) << run.err;
 
   pathcast::io::Diagnostics diagnostics;
   const pathcast::path::PathSpec spec = pathcast::io::load_camera_path(path_file_.string(), diagnostics);
   const std::vector<std::string> names = {"slerp", "squad", "squad-uniform"};
-  const std::vector<pathcast::path::OrientationMethod> methods = {pathcast::path::OrientationMethod::Slerp,
-                                                                  pathcast::path::OrientationMethod::Squad,
-                                                                  pathcast::path::OrientationMethod::SquadUniform};
+  const std::vector<pathcast::path::OrientationMethod> methods = {
+      pathcast::path::OrientationMethod::Slerp, pathcast::path::OrientationMethod::Squad,
+      pathcast::path::OrientationMethod::SquadUniform};
   std::vector<pathcast::path::CameraPath> cameras;
   for (auto m : methods) cameras.emplace_back(spec, m, pathcast::path::PositionMethod::Bezier);
   const int frames = cameras.front().frame_count();
@@ -199,9 +212,9 @@ TEST_F(CompareCli, VideoPanelsMetricsPlotsAndResume) {
   EXPECT_TRUE(metrics["position"].contains("bezier"));
   for (const std::string& m : names) {
     const nlohmann::json& o = metrics["orientation"][m];
-    for (const char* key : {"max_omega_jump", "max_alpha_jump", "rms_angular_accel", "rms_angular_jerk",
-                            "ldlj_angular", "sparc_angular", "total_rotation_deg", "peak_angular_speed",
-                            "omega_jumps"})
+    for (const char* key :
+         {"max_omega_jump", "max_alpha_jump", "rms_angular_accel", "rms_angular_jerk", "ldlj_angular",
+          "sparc_angular", "total_rotation_deg", "peak_angular_speed", "omega_jumps"})
       EXPECT_TRUE(o.contains(key)) << m << " " << key;
     ASSERT_EQ(o["omega_jumps"].size(), 2u) << m;
     const double peak = o["peak_angular_speed"].get<double>();
