@@ -2,11 +2,13 @@
 
 #include <sys/stat.h>
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <sstream>
 #include <vector>
 
 namespace pathcast::io {
@@ -113,6 +115,55 @@ SourceMark mark_of(const std::string& file, const YAML::Mark& m) {
   return {file, m.line + 1, m.column + 1};
 }
 
+// Where one document of the event stream starts, and where its root node is.
+struct DocumentProbe : YAML::EventHandler {
+  YAML::Mark start, root;
+  bool has_root = false;
+  void at(const YAML::Mark& m) {
+    if (!has_root) root = m, has_root = true;
+  }
+  void OnDocumentStart(const YAML::Mark& m) override { start = m; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { at(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { at(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override {
+    at(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    at(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    at(m);
+  }
+  void OnMapEnd() override {}
+};
+
+// At most one document per file. The stream is walked here, without
+// YAML::LoadAll: on a ',' outside a flow collection (`[1, 2],` at the top
+// level) yaml-cpp 0.7's parser stops advancing and LoadAll collects null
+// documents for ever, until memory runs out. A document that starts where
+// the previous one did is that stuck parser. Returns whether there is a
+// document at all (a file of comments has none).
+bool check_one_document(const std::string& text, const std::string& file) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentProbe first, second, third;
+  if (!parser.HandleNextDocument(first)) return false;
+  if (!parser.HandleNextDocument(second)) return true;
+  auto stuck = [&](const YAML::Mark& m) {
+    const bool comma = m.pos >= 0 && static_cast<std::size_t>(m.pos) < text.size() && text[m.pos] == ',';
+    throw_data_error(mark_of(file, m), comma ? "invalid YAML: ',' outside a [ ] list or { } map"
+                                             : "invalid YAML: the parser cannot go on from here");
+  };
+  if (second.start.pos == first.start.pos) stuck(first.start);
+  if (parser.HandleNextDocument(third) && third.start.pos == second.start.pos) stuck(second.start);
+  throw_data_error(mark_of(file, second.has_root ? second.root : second.start),
+                   "a second YAML document starts here: expected exactly one document per file");
+}
+
 bool is_blank(std::string_view s) {
   for (char c : s)
     if (c != ' ' && c != '\t' && c != '\n' && c != '\r') return false;
@@ -142,9 +193,10 @@ YamlDocument YamlDocument::parse(std::string_view text, const std::string& displ
                      std::string("not a YAML text file: expected UTF-8 text, found byte ") + byte);
   }
 
-  std::vector<YAML::Node> docs;
+  std::optional<YAML::Node> root;
   try {
-    docs = YAML::LoadAll(std::string(text));
+    const std::string copy(text);
+    if (check_one_document(copy, display_name)) root = YAML::Load(copy);
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's own message for this is "bad file"; say what is wrong.
     throw_data_error(mark_of(display_name, e.mark), "nesting too deep: YAML lists/maps nested more than " +
@@ -152,11 +204,6 @@ YamlDocument YamlDocument::parse(std::string_view text, const std::string& displ
   } catch (const YAML::Exception& e) {
     throw_data_error(mark_of(display_name, e.mark), "invalid YAML: " + e.msg);
   }
-  if (docs.size() > 1)
-    throw_data_error(mark_of(display_name, docs[1].Mark()),
-                     "a second YAML document starts here: expected exactly one document per file");
-  std::optional<YAML::Node> root;
-  if (!docs.empty()) root = docs[0];
   return YamlDocument(std::move(file), std::move(root), is_blank(text));
 }
 

@@ -151,6 +151,8 @@ const std::vector<BadCase> kCases = {
     {"invalid_utf8.yaml", 2, 7, {"not a YAML text file", "byte 0xe9"}},
     {"deep_nesting.yaml", 2, 1207, {"nesting too deep"}},
     {"two_documents.yaml", 10, 1, {"a second YAML document", "exactly one document"}},
+    // Found by fuzzing (fuzz/): each was a hang, a crash or a wrong message.
+    {"stray_comma.yaml", 3, 125, {"invalid YAML", "',' outside a [ ] list or { } map"}},
 };
 
 std::string one_line_error(const pathcast::testing::RunResult& r) {

@@ -129,3 +129,17 @@ TEST(YamlDocument, LoadsAFile) {
   EXPECT_EQ(d.root_map(kWhat).mark().file, p.string());
   std::filesystem::remove(p);
 }
+
+TEST(YamlDocument, StrayCommaOutsideAFlowCollectionIsAnErrorNotAHang) {
+  // yaml-cpp 0.7's LoadAll never returns on these (its parser stops at the
+  // ',' and yields empty documents until memory runs out; found by fuzzing).
+  EXPECT_TRUE(
+      throws_error([] { root_of(","); }, ExitCode::DataError, "d.yaml:1:1", {"',' outside a [ ] list"}));
+  EXPECT_TRUE(throws_error([] { root_of("[1, 2],"); }, ExitCode::DataError, "d.yaml:1:7", {"',' outside"}));
+  EXPECT_TRUE(throws_error([] { root_of("{a: 1},\n"); }, ExitCode::DataError, "d.yaml:1:7", {"',' outside"}));
+  EXPECT_TRUE(
+      throws_error([] { root_of("- a\n, b\n"); }, ExitCode::DataError, "d.yaml:2:1", {"',' outside"}));
+  // After a second document, that document is reported (and nothing hangs).
+  EXPECT_TRUE(throws_error([] { root_of("a: 1\n---\n- b\n,\n"); }, ExitCode::DataError, "d.yaml:3:1",
+                           {"a second YAML document"}));
+}
