@@ -21,11 +21,11 @@ namespace pathcast::fuzz {
   std::abort();
 }
 
-#define PATHCAST_FUZZ_CHECK(cond, what)                                                        \
-  do {                                                                                         \
-    if (!(cond))                                                                               \
-      ::pathcast::fuzz::finding(std::string(__FILE__ ":") + std::to_string(__LINE__) + ": " + \
-                                (what) + " [" #cond "]");                                      \
+#define PATHCAST_FUZZ_CHECK(cond, what)                                                                \
+  do {                                                                                                 \
+    if (!(cond))                                                                                       \
+      ::pathcast::fuzz::finding(std::string(__FILE__ ":") + std::to_string(__LINE__) + ": " + (what) + \
+                                " [" #cond "]");                                                       \
   } while (0)
 
 // The expected outcome of bad input: exit status 65 (data) or 66 (input), a

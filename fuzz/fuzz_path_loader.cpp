@@ -41,7 +41,8 @@ void check_pose(const CameraPath& p, double t) {
   PATHCAST_FUZZ_CHECK(finite(pose.position), "non-finite position, " + at);
   const glm::dquat& q = pose.orientation;
   const double norm = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
-  PATHCAST_FUZZ_CHECK(std::isfinite(norm) && std::abs(norm - 1.0) < 1e-9, "orientation not a unit quaternion, " + at);
+  PATHCAST_FUZZ_CHECK(std::isfinite(norm) && std::abs(norm - 1.0) < 1e-9,
+                      "orientation not a unit quaternion, " + at);
   PATHCAST_FUZZ_CHECK(std::isfinite(pose.fov_deg), "non-finite fov, " + at);
 
   for (path::Side side : {path::Side::Left, path::Side::Right}) {
@@ -62,7 +63,8 @@ void check_frames(const CameraPath& p) {
   PATHCAST_FUZZ_CHECK(p.frame_time(0) == p.start_time(), "frame 0 is not at the first key");
   const double t0 = p.start_time(), t1 = p.end_time();
   // Rounding of t_0 + k/fps, plus the 1e-9 frame tolerance of SPEC §2.
-  const double slack = 1e-9 / p.fps() + 8 * std::numeric_limits<double>::epsilon() * (std::abs(t0) + std::abs(t1));
+  const double slack =
+      1e-9 / p.fps() + 8 * std::numeric_limits<double>::epsilon() * (std::abs(t0) + std::abs(t1));
   const double last = p.frame_time(n - 1), next = p.frame_time(n);
   if (p.is_loop()) {
     PATHCAST_FUZZ_CHECK(last < t1, "a loop repeats its seam frame: last frame at " + std::to_string(last));
@@ -76,7 +78,8 @@ void check_frames(const CameraPath& p) {
   double previous = -std::numeric_limits<double>::infinity();
   for (int k = 0; k < n; k += stride) {
     const double t = p.frame_time(k);
-    PATHCAST_FUZZ_CHECK(std::isfinite(t) && t >= previous, "frame times not increasing at frame " + std::to_string(k));
+    PATHCAST_FUZZ_CHECK(std::isfinite(t) && t >= previous,
+                        "frame times not increasing at frame " + std::to_string(k));
     previous = t;
     check_pose(p, t);
   }
@@ -87,7 +90,8 @@ void check_path(const CameraPath& p) {
   const double inf = std::numeric_limits<double>::infinity();
   for (int i = 0; i <= p.segment_count(); ++i) {
     const double t = p.key_time(i);
-    for (double u : {t, std::nextafter(t, -inf), std::nextafter(t, inf), t - 1e-6, t + 1e-6}) check_pose(p, u);
+    for (double u : {t, std::nextafter(t, -inf), std::nextafter(t, inf), t - 1e-6, t + 1e-6})
+      check_pose(p, u);
     if (i < p.segment_count()) {
       const double t_next = p.key_time(i + 1);
       check_pose(p, t + (t_next - t) / 3);
@@ -103,14 +107,16 @@ void check_path(const CameraPath& p) {
 void evaluate(const path::PathSpec& spec) {
   using path::OrientationMethod;
   using path::PositionMethod;
-  for (OrientationMethod o : {OrientationMethod::Slerp, OrientationMethod::Squad, OrientationMethod::SquadUniform})
+  for (OrientationMethod o :
+       {OrientationMethod::Slerp, OrientationMethod::Squad, OrientationMethod::SquadUniform})
     for (PositionMethod m : {PositionMethod::Linear, PositionMethod::Bezier, PositionMethod::Lagrange}) {
       if (spec.loop && m == PositionMethod::Lagrange) continue;  // an error by SPEC §4
       try {
         check_path(CameraPath(spec, o, m));
       } catch (const std::exception& e) {
         pathcast::fuzz::finding(std::string("a path the loader accepted fails in CameraPath (") +
-                                std::string(to_string(o)) + "/" + std::string(to_string(m)) + "): " + e.what());
+                                std::string(to_string(o)) + "/" + std::string(to_string(m)) +
+                                "): " + e.what());
       }
     }
 }
@@ -121,9 +127,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   path::PathSpec spec;
   io::Diagnostics diagnostics;
-  const bool ok = pathcast::fuzz::accepts("parse_camera_path", [&] {
-    spec = io::parse_camera_path(text, "fuzz.yaml", diagnostics);
-  });
+  const bool ok = pathcast::fuzz::accepts(
+      "parse_camera_path", [&] { spec = io::parse_camera_path(text, "fuzz.yaml", diagnostics); });
   for (const io::Diagnostic& d : diagnostics.warnings()) {
     const std::string line = io::format_warning(d);
     PATHCAST_FUZZ_CHECK(line.find('\n') == std::string::npos, "warning is not one line: " + line);

@@ -28,11 +28,13 @@ using io::YamlMap;
 using io::YamlNode;
 using pathcast::fuzz::accepts;
 
-constexpr std::array<std::string_view, 6> kNames = {"camera-path", "position", "look_at", "fov_deg", "keys", "t"};
+constexpr std::array<std::string_view, 6> kNames = {"camera-path", "position", "look_at",
+                                                    "fov_deg",     "keys",     "t"};
 
 void check_mark(const YamlNode& n) {
   const SourceMark m = n.mark();
-  PATHCAST_FUZZ_CHECK(m.line >= 0 && m.column >= 0 && (m.line > 0) == (m.column > 0), "bad mark for " + n.field());
+  PATHCAST_FUZZ_CHECK(m.line >= 0 && m.column >= 0 && (m.line > 0) == (m.column > 0),
+                      "bad mark for " + n.field());
 }
 
 void try_scalar(const YamlNode& n) {
@@ -46,13 +48,15 @@ void try_scalar(const YamlNode& n) {
   accepts("number>0", [&] { n.number([](double v) { return v > 0; }, "a number > 0"); });
   accepts("integer", [&] {
     const std::int64_t v = n.integer();
-    PATHCAST_FUZZ_CHECK(std::strtoll(n.yaml().Scalar().c_str(), nullptr, 10) == v, "integer() differs from its text");
+    PATHCAST_FUZZ_CHECK(std::strtoll(n.yaml().Scalar().c_str(), nullptr, 10) == v,
+                        "integer() differs from its text");
   });
   accepts("boolean", [&] { n.boolean(); });
   accepts("text", [&] { n.text(); });
   accepts("choice", [&] {
     const std::size_t i = n.choice(kNames);
-    PATHCAST_FUZZ_CHECK(i < kNames.size() && kNames[i] == n.yaml().Scalar(), "choice() returned another name");
+    PATHCAST_FUZZ_CHECK(i < kNames.size() && kNames[i] == n.yaml().Scalar(),
+                        "choice() returned another name");
   });
 }
 
@@ -70,7 +74,8 @@ void walk(const YamlNode& n, int& budget) {
 
   try_scalar(n);
   accepts("numbers<3>", [&] {
-    for (double v : n.numbers<3>()) PATHCAST_FUZZ_CHECK(std::isfinite(v), "numbers<3>() gave a non-finite value");
+    for (double v : n.numbers<3>())
+      PATHCAST_FUZZ_CHECK(std::isfinite(v), "numbers<3>() gave a non-finite value");
   });
   accepts("numbers<4>", [&] { n.numbers<4>([](double v) { return v >= 0; }, "a number >= 0"); });
 

@@ -1,9 +1,9 @@
 // The lecture's polynomial interpolation exercises (Lagrange, Vandermonde).
+#include "path/lagrange.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "path/lagrange.h"
 
 using namespace pathcast::path;
 
