@@ -202,7 +202,7 @@ YamlDocument YamlDocument::parse(std::string_view text, const std::string& displ
     throw_data_error(mark_of(display_name, e.mark), "nesting too deep: YAML lists/maps nested more than " +
                                                         std::to_string(e.depth() - 1) + " levels");
   } catch (const YAML::Exception& e) {
-    throw_data_error(mark_of(display_name, e.mark), "invalid YAML: " + e.msg);
+    throw_data_error(mark_of(display_name, e.mark), "invalid YAML: " + shown(e.msg, 200));
   }
   return YamlDocument(std::move(file), std::move(root), is_blank(text));
 }

@@ -25,11 +25,11 @@ YamlMap::YamlMap(const YamlNode& node, std::span<const std::string_view> allowed
     if (const Entry* first = find_entry(name)) {
       const SourceMark m = first->key.mark();
       throw_data_error(key.mark(),
-                       at_map("duplicate key '" + name + "' (first given at line " + std::to_string(m.line) +
-                              ", column " + std::to_string(m.column) + ")"));
+                       at_map("duplicate key '" + shown(name) + "' (first given at line " +
+                              std::to_string(m.line) + ", column " + std::to_string(m.column) + ")"));
     }
     if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
-      std::string message = "unknown key '" + name + "'";
+      std::string message = "unknown key '" + shown(name) + "'";
       if (auto near = nearest_name(name, allowed))
         message += " (did you mean '" + std::string(*near) + "'?)";
       else

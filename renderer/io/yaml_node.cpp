@@ -10,8 +10,6 @@ namespace pathcast::io {
 
 namespace {
 
-constexpr std::size_t kShownChars = 40;  // longer scalars are cut in messages
-
 // How a scalar was written: plain (`1.5`), quoted (`"1.5"`) or with an
 // explicit tag (`!!float 1.5`). yaml-cpp reports these as the tags "?", "!"
 // and the full tag name.
@@ -21,12 +19,15 @@ bool has_tag(const YAML::Node& n, std::string_view short_name) {
   return n.Tag() == std::string("tag:yaml.org,2002:") + std::string(short_name);
 }
 
-// Printable, short, one line: control characters become \xNN.
-std::string shown(std::string_view s) {
+}  // namespace
+
+std::string shown(std::string_view s, std::size_t max_chars) {
   std::string out;
-  std::size_t chars = 0;
-  for (std::size_t i = 0; i < s.size() && chars < kShownChars; ++i) {
+  std::size_t chars = 0, i = 0;
+  for (; i < s.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(s[i]);
+    // Cut only before a character's first byte, never inside its UTF-8 sequence.
+    if ((c & 0xc0) != 0x80 && chars++ == max_chars) break;
     if (c < 0x20 || c == 0x7f) {
       char buf[8];
       std::snprintf(buf, sizeof buf, "\\x%02x", c);
@@ -34,11 +35,12 @@ std::string shown(std::string_view s) {
     } else {
       out += static_cast<char>(c);
     }
-    if ((c & 0xc0) != 0x80) ++chars;  // count UTF-8 lead bytes, not continuation bytes
   }
-  if (chars >= kShownChars && out.size() < s.size()) out += "…";
+  if (i < s.size()) out += "…";
   return out;
 }
+
+namespace {
 
 // YAML 1.2 core-schema decimal: [-+]? (digits [. digits?] | . digits) ([eE] [-+]? digits)?
 bool is_decimal(std::string_view s) {

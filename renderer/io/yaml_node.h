@@ -113,6 +113,10 @@ class YamlNode {
   std::string field_;
 };
 
+// Text from a file as a message may quote it: one line (control characters
+// as \xNN), at most `max_chars` characters ("…" after a cut).
+std::string shown(std::string_view text, std::size_t max_chars = 40);
+
 // "keys" + "position" → "keys.position"; "" + "fps" → "fps".
 std::string join_field(std::string_view parent, std::string_view key);
 

@@ -153,6 +153,7 @@ const std::vector<BadCase> kCases = {
     {"two_documents.yaml", 10, 1, {"a second YAML document", "exactly one document"}},
     // Found by fuzzing (fuzz/): each was a hang, a crash or a wrong message.
     {"stray_comma.yaml", 3, 125, {"invalid YAML", "',' outside a [ ] list or { } map"}},
+    {"key_control_chars.yaml", 4, 1, {"unknown key 'keys\\x0d\\x0a'", "(did you mean 'keys'?)"}},
 };
 
 std::string one_line_error(const pathcast::testing::RunResult& r) {

@@ -92,3 +92,12 @@ TEST(YamlMap, MissingRequiredKeyIsReportedAtTheMap) {
   EXPECT_TRUE(
       throws_error([&] { x.get("q"); }, ExitCode::DataError, "m.yaml:2:3", {"x: missing required key 'q'"}));
 }
+
+TEST(YamlMap, KeyNamesInMessagesAreOneLine) {
+  // A quoted key may hold any character; the message quotes it printably
+  // (found by fuzzing: a key with CRs made a multi-line error).
+  EXPECT_TRUE(throws_error([] { read("\"po\\rs\": 1\n", {"position"}); }, ExitCode::DataError, "m.yaml:1:1",
+                           {"unknown key 'po\\x0ds'"}));
+  EXPECT_TRUE(throws_error([] { read("\"a\\nb\": 1\n\"a\\nb\": 2\n", {"a\nb"}); }, ExitCode::DataError,
+                           "m.yaml:2:1", {"duplicate key 'a\\x0ab'"}));
+}
