@@ -28,6 +28,23 @@ namespace pathcast::fuzz {
                                 " [" #cond "]");                                                       \
   } while (0)
 
+// Whether `s` is well-formed UTF-8 (a message must not cut a character in two).
+inline bool is_utf8(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    const std::size_t len = c < 0x80             ? 1
+                            : (c & 0xe0) == 0xc0 ? 2
+                            : (c & 0xf0) == 0xe0 ? 3
+                            : (c & 0xf8) == 0xf0 ? 4
+                                                 : 0;
+    if (len == 0 || i + len > s.size()) return false;
+    for (std::size_t k = 1; k < len; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return false;
+    i += len;
+  }
+  return true;
+}
+
 // The expected outcome of bad input: exit status 65 (data) or 66 (input), a
 // message on one line (SPEC §8: "one line each") that names a place when it
 // has one.
@@ -38,6 +55,7 @@ inline void check_user_error(const Error& e) {
   PATHCAST_FUZZ_CHECK(!e.message().empty(), "empty error message");
   PATHCAST_FUZZ_CHECK(line.find('\n') == std::string::npos && line.find('\r') == std::string::npos,
                       "error message is not one line: " + line);
+  PATHCAST_FUZZ_CHECK(is_utf8(line), "error message is not UTF-8: " + line);
   PATHCAST_FUZZ_CHECK(line.size() < 4096, "error message of " + std::to_string(line.size()) + " bytes");
   const SourceMark& m = e.where();
   PATHCAST_FUZZ_CHECK(m.line >= 0 && m.column >= 0 && (m.line > 0) == (m.column > 0),
