@@ -90,6 +90,12 @@ OrientationCurve::OrientationCurve(OrientationMethod method, const std::vector<g
     s.log_ab = quat_log(glm::conjugate(s.a) * incoming_[i]);
     s.dt = times[i + 1] - times[i];
     s.held = held[i];
+    // Squad's outer slerp blends slerp(q_i, q_i+1, h) and slerp(a_i, b_i+1, h);
+    // where they are antipodal (mid-segment on a 2-key loop of opposite views
+    // turning about one axis) log(−1) must turn about that axis, not about an
+    // arbitrary one: the frame there came out upside down.
+    const glm::dvec3& dir = glm::dot(s.log_q, s.log_q) > 0.0 ? s.log_q : s.log_ab;
+    if (glm::dot(dir, dir) > 0.0) s.axis = glm::normalize(dir);
   }
 }
 
@@ -100,7 +106,7 @@ glm::dquat OrientationCurve::eval(int seg, double h) const {
   if (method_ == OrientationMethod::Slerp) return a;
   const glm::dquat b = s.a * quat_exp(h * s.log_ab);  // slerp(a_i, b_{i+1}, h)
   const double g = 2.0 * h * (1.0 - h);
-  return a * quat_exp(g * quat_log(glm::conjugate(a) * b));
+  return a * quat_exp(g * quat_log(glm::conjugate(a) * b, s.axis));
 }
 
 AngularMotion OrientationCurve::motion(int seg, double h) const {
@@ -112,7 +118,7 @@ AngularMotion OrientationCurve::motion(int seg, double h) const {
   if (method_ == OrientationMethod::Slerp) return angular_motion(a);
   const JetQuat b = s.a * jet_exp(hj * s.log_ab);
   const Jet g = 2.0 * (hj * (Jet(1.0) - hj));
-  return angular_motion(a * jet_exp(g * jet_log(conjugate(a) * b)));
+  return angular_motion(a * jet_exp(g * jet_log(conjugate(a) * b, s.axis)));
 }
 
 }  // namespace pathcast::path

@@ -46,6 +46,7 @@ class OrientationCurve {
     glm::dvec3 log_ab;    // log(a_i⁻¹ b_{i+1})
     double dt = 1.0;      // Δ_i
     bool held = false;
+    glm::dvec3 axis{1.0, 0.0, 0.0};  // of the segment's turn; for log(−1) in squad's outer slerp
   };
   OrientationMethod method_ = OrientationMethod::Squad;
   std::vector<glm::dquat> keys_;

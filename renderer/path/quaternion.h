@@ -14,8 +14,10 @@
 namespace pathcast::path {
 
 // log(q) = θ·n for a unit q = (cos θ, sin θ·n), θ = atan2(|v|, w) ∈ [0, π].
-// log(-1) has no unique axis; the x axis is chosen.
-glm::dvec3 quat_log(const glm::dquat& q);
+// log(−1) has no unique axis: `antipodal_axis` (unit) is taken, the x axis
+// by default. A blend between antipodes passes through −1 exactly (squad's
+// outer slerp on a 2-key loop about one axis); its caller knows the axis.
+glm::dvec3 quat_log(const glm::dquat& q, const glm::dvec3& antipodal_axis = {1.0, 0.0, 0.0});
 
 // exp(v) = (cos|v|, sin|v|·v/|v|); below |v| = 1e-8 the series
 // (1 − |v|²/2, v·(1 − |v|²/6)), so exp(0) is exactly the identity.
@@ -39,10 +41,10 @@ bool same_rotation_exactly(const glm::dquat& q, const glm::dquat& r);
 double rotation_angle_between(const glm::dquat& q, const glm::dquat& r);
 
 // Inline: these three are the inner loop of CameraPath::pose_at.
-inline glm::dvec3 quat_log(const glm::dquat& q) {
+inline glm::dvec3 quat_log(const glm::dquat& q, const glm::dvec3& antipodal_axis) {
   const glm::dvec3 v(q.x, q.y, q.z);
   const double s = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
-  if (s == 0.0) return q.w >= 0.0 ? glm::dvec3(0.0) : glm::dvec3(std::numbers::pi, 0.0, 0.0);
+  if (s == 0.0) return q.w >= 0.0 ? glm::dvec3(0.0) : std::numbers::pi * antipodal_axis;
   // atan2 stays accurate at both ends (θ near 0 and near π), unlike acos(w).
   const double theta = std::atan2(s, q.w);
   return v * (theta / s);

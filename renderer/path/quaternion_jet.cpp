@@ -1,5 +1,7 @@
 #include "path/quaternion_jet.h"
 
+#include <numbers>
+
 namespace pathcast::path {
 
 JetVec3 operator*(const Jet& s, const glm::dvec3& v) {
@@ -28,9 +30,17 @@ JetQuat jet_exp(const JetVec3& v) {
   return {cos_sqrt(x), s * v.x, s * v.y, s * v.z};
 }
 
-JetVec3 jet_log(const JetQuat& q) {
+JetVec3 jet_log(const JetQuat& q, const glm::dvec3& antipodal_axis) {
   const Jet x = q.x * q.x + q.y * q.y + q.z * q.z;
   const double w0 = q.w.value();
+  if (w0 < 0.0 && x.value() == 0.0) {
+    // q = −1: log q = log(−q) + π·v/|v|, v/|v| undefined here and taken as
+    // the axis; log(−q) is analytic (−q is the identity). √x is not
+    // differentiable at 0: the general branch below would give NaN.
+    const JetVec3 l = jet_log(JetQuat{-q.w, -q.x, -q.y, -q.z});
+    const JetVec3 turn = Jet(std::numbers::pi) * antipodal_axis;
+    return {l.x + turn.x, l.y + turn.y, l.z + turn.z};
+  }
   Jet factor;  // θ/|v|
   if (w0 > 0.0 && x.value() < 0.2 * w0 * w0) {
     // θ/|v| = atan(|v|/w)/|v| = atanc(|v|²/w²)/w, analytic at v = 0.
