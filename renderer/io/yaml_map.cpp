@@ -36,7 +36,9 @@ YamlMap::YamlMap(const YamlNode& node, std::span<const std::string_view> allowed
         message += " (expected one of " + join_names(allowed) + ")";
       throw_data_error(key.mark(), at_map(message));
     }
-    YamlNode value = node.child(it->second, join_field(map_field, name));
+    // A field name is for messages: one line, even for a key the schema lets
+    // the user choose (named objects, materials).
+    YamlNode value = node.child(it->second, join_field(map_field, shown(name, 64)));
     if (it->second.IsNull()) value = value.placed_at(it->first.Mark());
     entries_.push_back({name, key, value});
   }

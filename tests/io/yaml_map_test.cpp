@@ -101,3 +101,12 @@ TEST(YamlMap, KeyNamesInMessagesAreOneLine) {
   EXPECT_TRUE(throws_error([] { read("\"a\\nb\": 1\n\"a\\nb\": 2\n", {"a\nb"}); }, ExitCode::DataError,
                            "m.yaml:2:1", {"duplicate key 'a\\x0ab'"}));
 }
+
+TEST(YamlMap, FieldNamesOfChildrenAreOneLine) {
+  // Loaders whose keys are names the user picks report errors below them
+  // under the key's name: printable, like every quoted text.
+  const YamlMap m = read("\"my\\nlamp\": {}\n", {"my\nlamp"});
+  EXPECT_EQ(m.get("my\nlamp").field(), "my\\x0alamp");
+  EXPECT_TRUE(throws_error([&] { m.get("my\nlamp").number(); }, ExitCode::DataError, "m.yaml:1:13",
+                           {"my\\x0alamp: expected a finite number"}));
+}
