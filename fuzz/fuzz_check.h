@@ -6,10 +6,13 @@
 // libFuzzer (and the replay driver) records as a crash with the input saved.
 #pragma once
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "base/error.h"
 
@@ -62,15 +65,35 @@ inline void check_user_error(const Error& e) {
                       "bad source mark in: " + line);
 }
 
+// The place of an error in `text` exists: a line of the text (or the one
+// after its last newline) and a column within that line or just past it.
+inline void check_place(const Error& e, std::string_view text) {
+  const SourceMark& m = e.where();
+  if (m.line == 0) return;
+  int line = 1;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < text.size() && line < m.line; ++i)
+    if (text[i] == '\n') ++line, start = i + 1;
+  PATHCAST_FUZZ_CHECK(line == m.line, "error on line " + std::to_string(m.line) + " of a " +
+                                          std::to_string(line) + "-line text: " + e.formatted());
+  const std::size_t end = std::min(text.find('\n', start), text.size());
+  int chars = 0;  // characters, not bytes: the column counts characters
+  for (std::size_t i = start; i < end; ++i) chars += (static_cast<unsigned char>(text[i]) & 0xc0) != 0x80;
+  PATHCAST_FUZZ_CHECK(m.column <= chars + 1, "error at column " + std::to_string(m.column) + " of a " +
+                                                 std::to_string(chars) + "-character line: " + e.formatted());
+}
+
 // Runs `f`; a pathcast::Error is checked and swallowed (bad input, rejected
 // properly), any other exception is a finding. Returns whether `f` finished.
+// `text`, when given, is the input the error must point into.
 template <class F>
-bool accepts(const char* what, F&& f) {
+bool accepts(const char* what, F&& f, std::optional<std::string_view> text = std::nullopt) {
   try {
     f();
     return true;
   } catch (const Error& e) {
     check_user_error(e);
+    if (text) check_place(e, *text);
   } catch (const std::exception& e) {
     finding(std::string(what) + ": foreign exception escaped: " + e.what());
   } catch (...) {

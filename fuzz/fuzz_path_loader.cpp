@@ -104,6 +104,46 @@ void check_path(const CameraPath& p) {
   check_frames(p);
 }
 
+// What the loader promises about every path it accepts (SPEC §3,
+// path_loader.h). The field of view between keys is not checked: bezier and
+// lagrange overshoot the keys' values (170° then 169° nine seconds later
+// reaches 361°); that is for the path maths to decide, not the loader.
+void check_spec(const path::PathSpec& s) {
+  PATHCAST_FUZZ_CHECK(s.keys.size() >= 2, "a path of fewer than 2 keys");
+  PATHCAST_FUZZ_CHECK(s.fps > 0 && std::isfinite(s.fps), "fps not positive and finite");
+  for (std::size_t i = 0; i < s.keys.size(); ++i) {
+    const path::Keyframe& k = s.keys[i];
+    const std::string at = "keys[" + std::to_string(i) + "]";
+    PATHCAST_FUZZ_CHECK(std::abs(k.t) <= io::kMaxCoordinate, at + ": time out of range");
+    PATHCAST_FUZZ_CHECK(i == 0 || k.t > s.keys[i - 1].t, at + ": time not after the previous key's");
+    for (int c = 0; c < 3; ++c)
+      PATHCAST_FUZZ_CHECK(std::abs(k.position[c]) <= io::kMaxCoordinate, at + ": position");
+    PATHCAST_FUZZ_CHECK(k.fov_deg > 0 && k.fov_deg < 180, at + ": fov out of (0, 180)");
+    const double norm = glm::length(k.orientation);
+    PATHCAST_FUZZ_CHECK(std::abs(norm - 1.0) < 1e-12, at + ": orientation not normalised");
+    for (const auto& h : {k.handles.in, k.handles.out})
+      if (h)
+        for (int c = 0; c < 3; ++c)
+          PATHCAST_FUZZ_CHECK(std::abs((*h)[c]) <= io::kMaxCoordinate, at + ": handle");
+  }
+  PATHCAST_FUZZ_CHECK(!s.keys.front().handles.in || s.loop, "'in' on the first key of an open path");
+  PATHCAST_FUZZ_CHECK(!s.keys.back().handles.out || s.loop, "'out' on the last key of an open path");
+  if (s.loop) PATHCAST_FUZZ_CHECK(s.duration > s.keys.back().t, "a loop ending before its last key");
+}
+
+bool same_keys(const path::PathSpec& a, const path::PathSpec& b) {
+  if (a.keys.size() != b.keys.size() || a.fps != b.fps || a.loop != b.loop || a.duration != b.duration ||
+      a.orientation != b.orientation || a.position != b.position)
+    return false;
+  for (std::size_t i = 0; i < a.keys.size(); ++i) {
+    const path::Keyframe &p = a.keys[i], &q = b.keys[i];
+    if (p.t != q.t || p.position != q.position || p.orientation != q.orientation || p.fov_deg != q.fov_deg ||
+        p.handles.in != q.handles.in || p.handles.out != q.handles.out)
+      return false;
+  }
+  return true;
+}
+
 void evaluate(const path::PathSpec& spec) {
   using path::OrientationMethod;
   using path::PositionMethod;
@@ -128,11 +168,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   path::PathSpec spec;
   io::Diagnostics diagnostics;
   const bool ok = pathcast::fuzz::accepts(
-      "parse_camera_path", [&] { spec = io::parse_camera_path(text, "fuzz.yaml", diagnostics); });
+      "parse_camera_path", [&] { spec = io::parse_camera_path(text, "fuzz.yaml", diagnostics); }, text);
   for (const io::Diagnostic& d : diagnostics.warnings()) {
     const std::string line = io::format_warning(d);
     PATHCAST_FUZZ_CHECK(line.find('\n') == std::string::npos, "warning is not one line: " + line);
+    PATHCAST_FUZZ_CHECK(d.where.line >= 1 && d.where.column >= 1, "warning without a place: " + line);
   }
-  if (ok) evaluate(spec);
+  if (!ok) return 0;
+  check_spec(spec);
+  // The same text reads the same way twice (no hidden state in the loader).
+  io::Diagnostics again;
+  const path::PathSpec second = io::parse_camera_path(text, "fuzz.yaml", again);
+  PATHCAST_FUZZ_CHECK(same_keys(spec, second) && again.warnings().size() == diagnostics.warnings().size(),
+                      "the same text read twice gave two paths");
+  evaluate(spec);
   return 0;
 }

@@ -12,6 +12,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "fuzz_check.h"
@@ -26,7 +27,14 @@ namespace {
 using namespace pathcast;
 using io::YamlMap;
 using io::YamlNode;
-using pathcast::fuzz::accepts;
+
+// The input being walked: every error must point into it.
+std::string_view g_text;
+
+template <class F>
+bool accepts(const char* what, F&& f) {
+  return pathcast::fuzz::accepts(what, std::forward<F>(f), g_text);
+}
 
 constexpr std::array<std::string_view, 6> kNames = {"camera-path", "position", "look_at",
                                                     "fov_deg",     "keys",     "t"};
@@ -112,6 +120,7 @@ void walk(const YamlNode& n, int& budget) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
+  g_text = text;
   accepts("YamlDocument", [&] {
     const io::YamlDocument doc = io::YamlDocument::parse(text, "fuzz.yaml");
     if (doc.empty()) return;
