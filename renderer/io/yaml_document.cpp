@@ -110,11 +110,6 @@ SourceMark mark_of_offset(const std::string& file, std::string_view s, std::size
   return {file, line, col};
 }
 
-SourceMark mark_of(const std::string& file, const YAML::Mark& m) {
-  if (m.is_null()) return {file, 0, 0};
-  return {file, m.line + 1, m.column + 1};
-}
-
 // Where one document of the event stream starts, and where its root node is.
 struct DocumentProbe : YAML::EventHandler {
   YAML::Mark start, root;
@@ -155,12 +150,12 @@ bool check_one_document(const std::string& text, const std::string& file) {
   if (!parser.HandleNextDocument(second)) return true;
   auto stuck = [&](const YAML::Mark& m) {
     const bool comma = m.pos >= 0 && static_cast<std::size_t>(m.pos) < text.size() && text[m.pos] == ',';
-    throw_data_error(mark_of(file, m), comma ? "invalid YAML: ',' outside a [ ] list or { } map"
-                                             : "invalid YAML: the parser cannot go on from here");
+    throw_data_error(source_mark(file, &text, m), comma ? "invalid YAML: ',' outside a [ ] list or { } map"
+                                                        : "invalid YAML: the parser cannot go on from here");
   };
   if (second.start.pos == first.start.pos) stuck(first.start);
   if (parser.HandleNextDocument(third) && third.start.pos == second.start.pos) stuck(second.start);
-  throw_data_error(mark_of(file, second.has_root ? second.root : second.start),
+  throw_data_error(source_mark(file, &text, second.has_root ? second.root : second.start),
                    "a second YAML document starts here: expected exactly one document per file");
 }
 
@@ -172,9 +167,9 @@ bool is_blank(std::string_view s) {
 
 }  // namespace
 
-YamlDocument::YamlDocument(std::shared_ptr<const std::string> file, std::optional<YAML::Node> root,
-                           bool blank)
-    : file_(std::move(file)), root_(std::move(root)), blank_(blank) {}
+YamlDocument::YamlDocument(std::shared_ptr<const std::string> file, std::shared_ptr<const std::string> text,
+                           std::optional<YAML::Node> root, bool blank)
+    : file_(std::move(file)), text_(std::move(text)), root_(std::move(root)), blank_(blank) {}
 
 YamlDocument YamlDocument::load_file(const std::string& path, const YamlLimits& limits) {
   return parse(read_all(path, limits), path, limits);
@@ -193,18 +188,19 @@ YamlDocument YamlDocument::parse(std::string_view text, const std::string& displ
                      std::string("not a YAML text file: expected UTF-8 text, found byte ") + byte);
   }
 
+  auto copy = std::make_shared<const std::string>(text);
   std::optional<YAML::Node> root;
   try {
-    const std::string copy(text);
-    if (check_one_document(copy, display_name)) root = YAML::Load(copy);
+    if (check_one_document(*copy, display_name)) root = YAML::Load(*copy);
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's own message for this is "bad file"; say what is wrong.
-    throw_data_error(mark_of(display_name, e.mark), "nesting too deep: YAML lists/maps nested more than " +
-                                                        std::to_string(e.depth() - 1) + " levels");
+    throw_data_error(
+        source_mark(display_name, copy.get(), e.mark),
+        "nesting too deep: YAML lists/maps nested more than " + std::to_string(e.depth() - 1) + " levels");
   } catch (const YAML::Exception& e) {
-    throw_data_error(mark_of(display_name, e.mark), "invalid YAML: " + shown(e.msg, 200));
+    throw_data_error(source_mark(display_name, copy.get(), e.mark), "invalid YAML: " + shown(e.msg, 200));
   }
-  return YamlDocument(std::move(file), std::move(root), is_blank(text));
+  return YamlDocument(std::move(file), std::move(copy), std::move(root), is_blank(text));
 }
 
 YamlNode YamlDocument::root_map(std::string_view what) const {
@@ -213,7 +209,7 @@ YamlNode YamlDocument::root_map(std::string_view what) const {
     throw_data_error(start, std::string(blank_ ? "empty file" : "no YAML content (only comments)") +
                                 ": expected " + std::string(what));
   }
-  YamlNode root(*root_, file_, "");
+  YamlNode root(*root_, file_, "", text_);
   if (root.is_null()) throw_data_error(start, "empty document: expected " + std::string(what));
   if (!root.is_map()) root.fail_expected(what);
   return root;

@@ -48,9 +48,11 @@ class YamlDocument {
   YamlNode root_map(std::string_view what) const;
 
  private:
-  YamlDocument(std::shared_ptr<const std::string> file, std::optional<YAML::Node> root, bool blank);
+  YamlDocument(std::shared_ptr<const std::string> file, std::shared_ptr<const std::string> text,
+               std::optional<YAML::Node> root, bool blank);
 
   std::shared_ptr<const std::string> file_;
+  std::shared_ptr<const std::string> text_;  // as parsed (without a byte-order mark), for columns
   std::optional<YAML::Node> root_;
   bool blank_ = false;  // nothing but whitespace (as opposed to comments only)
 };

@@ -89,14 +89,27 @@ std::string join_field(std::string_view parent, std::string_view key) {
   return std::string(parent) + "." + std::string(key);
 }
 
-YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string field)
-    : node_(std::move(node)), mark_(node_.Mark()), file_(std::move(file)), field_(std::move(field)) {}
+YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string field,
+                   std::shared_ptr<const std::string> text)
+    : node_(std::move(node)),
+      mark_(node_.Mark()),
+      file_(std::move(file)),
+      field_(std::move(field)),
+      text_(std::move(text)) {}
 
-SourceMark YamlNode::mark() const {
-  const YAML::Mark& m = mark_;
-  if (m.is_null()) return {*file_, 0, 0};
-  return {*file_, m.line + 1, m.column + 1};
+SourceMark source_mark(const std::string& file, const std::string* text, const YAML::Mark& m) {
+  if (m.is_null()) return {file, 0, 0};
+  if (!text || m.pos < 0 || static_cast<std::size_t>(m.pos) > text->size())
+    return {file, m.line + 1, m.column + 1};
+  const std::size_t pos = static_cast<std::size_t>(m.pos);
+  const std::size_t newline = pos == 0 ? std::string::npos : text->rfind('\n', pos - 1);
+  const std::size_t start = newline == std::string::npos ? 0 : newline + 1;
+  int column = 1;
+  for (std::size_t i = start; i < pos; ++i) column += (static_cast<unsigned char>((*text)[i]) & 0xc0) != 0x80;
+  return {file, m.line + 1, column};
 }
+
+SourceMark YamlNode::mark() const { return source_mark(*file_, text_.get(), mark_); }
 
 std::string YamlNode::describe() const {
   switch (node_.Type()) {
@@ -206,7 +219,7 @@ std::size_t YamlNode::choice(std::span<const std::string_view> names) const {
 }
 
 YamlNode YamlNode::child(const YAML::Node& node, std::string field) const {
-  return YamlNode(node, file_, std::move(field));
+  return YamlNode(node, file_, std::move(field), text_);
 }
 
 YamlNode YamlNode::placed_at(const YAML::Mark& mark) const {

@@ -25,11 +25,14 @@ namespace pathcast::io {
 class YamlNode {
  public:
   // `field` is the dotted path used in messages; "" for the document root.
-  YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string field);
+  // `text`, the document's text, turns yaml-cpp's byte columns into the
+  // character columns editors show (without it columns count bytes).
+  YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string field,
+           std::shared_ptr<const std::string> text = nullptr);
 
   const std::string& field() const { return field_; }
   const std::string& file() const { return *file_; }
-  SourceMark mark() const;  // 1-based (yaml-cpp's marks are 0-based)
+  SourceMark mark() const;  // 1-based, column in characters (yaml-cpp's marks are 0-based bytes)
   const YAML::Node& yaml() const { return node_; }
 
   bool is_null() const { return node_.IsNull(); }
@@ -111,11 +114,16 @@ class YamlNode {
   YAML::Mark mark_;
   std::shared_ptr<const std::string> file_;
   std::string field_;
+  std::shared_ptr<const std::string> text_;
 };
 
 // Text from a file as a message may quote it: one line (control characters
 // as \xNN), at most `max_chars` characters ("…" after a cut).
 std::string shown(std::string_view text, std::size_t max_chars = 40);
+
+// A yaml-cpp mark in `text` (may be null) as a 1-based SourceMark whose
+// column counts characters, not bytes ("é" is one column, as in editors).
+SourceMark source_mark(const std::string& file, const std::string* text, const YAML::Mark& m);
 
 // "keys" + "position" → "keys.position"; "" + "fps" → "fps".
 std::string join_field(std::string_view parent, std::string_view key);

@@ -154,6 +154,7 @@ const std::vector<BadCase> kCases = {
     // Found by fuzzing (fuzz/): each was a hang, a crash or a wrong message.
     {"stray_comma.yaml", 3, 125, {"invalid YAML", "',' outside a [ ] list or { } map"}},
     {"key_control_chars.yaml", 4, 1, {"unknown key 'keys\\x0d\\x0a'", "(did you mean 'keys'?)"}},
+    {"column_after_utf8.yaml", 4, 50, {"interpolation.orientation", "found 'sqaud'"}},
 };
 
 std::string one_line_error(const pathcast::testing::RunResult& r) {

@@ -157,3 +157,14 @@ TEST(YamlNode, ShownCutsBetweenCharactersNotInsideThem) {
   EXPECT_EQ(shown("a\r\nb", 10), "a\\x0d\\x0ab");
   EXPECT_EQ(shown("abc", 2), "ab…");
 }
+
+TEST(YamlNode, ColumnsCountCharactersNotBytes) {
+  // yaml-cpp's marks count bytes; editors count characters.
+  const YamlDocument d = YamlDocument::parse("a: {b: \"éé€\", c: x}\n", "doc.yaml");
+  const YamlMap a(YamlMap(d.root_map("a map"), {"a"}).get("a"), {"b", "c"});
+  EXPECT_EQ(a.get("c").mark().column, 18);  // 22 in bytes
+  EXPECT_EQ(a.get("b").mark().column, 8);
+  // Errors of the document itself too (the flow end after 4 two-byte characters).
+  EXPECT_TRUE(throws_error([] { YamlDocument::parse("k: [éééé, }]\n", "doc.yaml"); }, ExitCode::DataError,
+                           "doc.yaml:1:11", {"invalid YAML"}));
+}
