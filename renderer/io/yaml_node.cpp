@@ -1,5 +1,6 @@
 #include "io/yaml_node.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -99,14 +100,22 @@ YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std
 
 SourceMark source_mark(const std::string& file, const std::string* text, const YAML::Mark& m) {
   if (m.is_null()) return {file, 0, 0};
-  if (!text || m.pos < 0 || static_cast<std::size_t>(m.pos) > text->size())
-    return {file, m.line + 1, m.column + 1};
-  const std::size_t pos = static_cast<std::size_t>(m.pos);
+  if (!text || m.pos < 0) return {file, m.line + 1, m.column + 1};
+  std::size_t pos = static_cast<std::size_t>(m.pos);
+  int line = m.line + 1;
+  if (pos > text->size()) {
+    // yaml-cpp reads ahead past the end (an escape cut short by the end of
+    // the file, "\U0"): report the end of the last line.
+    pos = text->size();
+    if (pos > 0 && (*text)[pos - 1] == '\n') --pos;
+    line = 1 + static_cast<int>(
+                   std::count(text->begin(), text->begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
+  }
   const std::size_t newline = pos == 0 ? std::string::npos : text->rfind('\n', pos - 1);
   const std::size_t start = newline == std::string::npos ? 0 : newline + 1;
   int column = 1;
   for (std::size_t i = start; i < pos; ++i) column += (static_cast<unsigned char>((*text)[i]) & 0xc0) != 0x80;
-  return {file, m.line + 1, column};
+  return {file, line, column};
 }
 
 SourceMark YamlNode::mark() const { return source_mark(*file_, text_.get(), mark_); }

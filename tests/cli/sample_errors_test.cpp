@@ -155,6 +155,7 @@ const std::vector<BadCase> kCases = {
     {"stray_comma.yaml", 3, 125, {"invalid YAML", "',' outside a [ ] list or { } map"}},
     {"key_control_chars.yaml", 4, 1, {"unknown key 'keys\\x0d\\x0a'", "(did you mean 'keys'?)"}},
     {"column_after_utf8.yaml", 4, 50, {"interpolation.orientation", "found 'sqaud'"}},
+    {"escape_cut_short.yaml", 4, 11, {"invalid YAML", "hex number"}},
 };
 
 std::string one_line_error(const pathcast::testing::RunResult& r) {

@@ -143,3 +143,10 @@ TEST(YamlDocument, StrayCommaOutsideAFlowCollectionIsAnErrorNotAHang) {
   EXPECT_TRUE(throws_error([] { root_of("a: 1\n---\n- b\n,\n"); }, ExitCode::DataError, "d.yaml:3:1",
                            {"a second YAML document"}));
 }
+
+TEST(YamlDocument, AnErrorPastTheEndIsAtTheEndOfTheLastLine) {
+  // yaml-cpp reads an escape's hex digits ahead, past the end of the text,
+  // and marks its error there, on a line that does not exist.
+  EXPECT_TRUE(throws_error([] { root_of("a: 1\nb: \"\\U0\n"); }, ExitCode::DataError, "d.yaml:2:8", {"hex"}));
+  EXPECT_TRUE(throws_error([] { root_of("a: 1\nb: \"\\U0"); }, ExitCode::DataError, "d.yaml:2:8", {"hex"}));
+}

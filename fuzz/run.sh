@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Runs every fuzz target of build-fuzz/ (the `fuzz` preset) for a bounded
+# time and fails on any finding: a crash, a sanitizer report, an escaping
+# foreign exception, a broken invariant (fuzz/fuzz_check.h), a leak, an input
+# slower than 10 s or one using more than 2 GiB.
+#
+#   fuzz/run.sh [SECONDS_EACH]      (default 60)
+#
+# New inputs go to build-fuzz/corpus/NAME (kept between runs: later runs
+# start where earlier ones stopped); the seeds are only read. A finding is
+# saved as build-fuzz/artifacts/NAME-crash-… (or -oom-, -timeout-, -leak-):
+# reproduce it with `build-fuzz/fuzz/NAME FILE`, and fix it with a
+# regression file (tests/data/paths/bad/ for bad input, fuzz/corpus/NAME/
+# for an accepted one).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+seconds=${1:-60}
+build=build-fuzz
+seeds=(paths tests/data/paths/good tests/data/paths/bad)
+declare -A dict=([fuzz_path_loader]=fuzz/dict/camera_path.dict [fuzz_yaml]=fuzz/dict/yaml.dict)
+
+mkdir -p "$build/artifacts" "$build/logs"
+failed=()
+for name in fuzz_path_loader fuzz_yaml; do
+  exe="$build/fuzz/$name"
+  [ -x "$exe" ] || { echo "fuzz/run.sh: $exe not built (cmake --preset fuzz && cmake --build --preset fuzz)"; exit 2; }
+  corpus="$build/corpus/$name"
+  mkdir -p "$corpus"
+  extra=()
+  [ -d "fuzz/corpus/$name" ] && extra+=("fuzz/corpus/$name")
+  log="$build/logs/$name.log"
+  echo "fuzz/run.sh: $name for ${seconds}s (log: $log)"
+  status=0
+  # The outer timeout only guards against a fuzzer that cannot stop (a
+  # sanitizer stuck reporting on a huge heap); libFuzzer stops itself.
+  timeout -s KILL $((seconds + 300)) "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -malloc_limit_mb=512 -dict="${dict[$name]}" -artifact_prefix="$build/artifacts/$name-" \
+    -print_final_stats=1 "$corpus" "${seeds[@]}" "${extra[@]}" >"$log" 2>&1 || status=$?
+  grep -E '^#[0-9]+.*(DONE|INITED)' "$log" | tail -1 || true
+  grep -E '^stat::(number_of_executed_units|average_exec_per_sec|new_units_added|peak_rss_mb)' "$log" | tr '\n' ' '
+  echo
+  if [ "$status" -ne 0 ]; then
+    echo "fuzz/run.sh: $name FAILED (status $status); the end of its log:"
+    grep -v '^#[0-9]' "$log" | tail -60
+    failed+=("$name")
+  fi
+done
+
+if [ ${#failed[@]} -ne 0 ]; then
+  echo "fuzz/run.sh: findings in ${failed[*]}; inputs in $build/artifacts/"
+  exit 1
+fi
+echo "fuzz/run.sh: no findings"
