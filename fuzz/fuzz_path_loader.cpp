@@ -41,7 +41,8 @@ void check_pose(const CameraPath& p, double t) {
   PATHCAST_FUZZ_CHECK(finite(pose.position), "non-finite position, " + at);
   const glm::dquat& q = pose.orientation;
   const double norm = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
-  PATHCAST_FUZZ_CHECK(std::isfinite(norm) && std::abs(norm - 1.0) < 1e-9, "orientation not a unit quaternion, " + at);
+  PATHCAST_FUZZ_CHECK(std::isfinite(norm) && std::abs(norm - 1.0) < 1e-9,
+                      "orientation not a unit quaternion, " + at);
   PATHCAST_FUZZ_CHECK(std::isfinite(pose.fov_deg), "non-finite fov, " + at);
 
   for (path::Side side : {path::Side::Left, path::Side::Right}) {
@@ -62,7 +63,8 @@ void check_frames(const CameraPath& p) {
   PATHCAST_FUZZ_CHECK(p.frame_time(0) == p.start_time(), "frame 0 is not at the first key");
   const double t0 = p.start_time(), t1 = p.end_time();
   // Rounding of t_0 + k/fps, plus the 1e-9 frame tolerance of SPEC §2.
-  const double slack = 1e-9 / p.fps() + 8 * std::numeric_limits<double>::epsilon() * (std::abs(t0) + std::abs(t1));
+  const double slack =
+      1e-9 / p.fps() + 8 * std::numeric_limits<double>::epsilon() * (std::abs(t0) + std::abs(t1));
   const double last = p.frame_time(n - 1), next = p.frame_time(n);
   if (p.is_loop()) {
     PATHCAST_FUZZ_CHECK(last < t1, "a loop repeats its seam frame: last frame at " + std::to_string(last));
@@ -76,7 +78,8 @@ void check_frames(const CameraPath& p) {
   double previous = -std::numeric_limits<double>::infinity();
   for (int k = 0; k < n; k += stride) {
     const double t = p.frame_time(k);
-    PATHCAST_FUZZ_CHECK(std::isfinite(t) && t >= previous, "frame times not increasing at frame " + std::to_string(k));
+    PATHCAST_FUZZ_CHECK(std::isfinite(t) && t >= previous,
+                        "frame times not increasing at frame " + std::to_string(k));
     previous = t;
     check_pose(p, t);
   }
@@ -87,7 +90,8 @@ void check_path(const CameraPath& p) {
   const double inf = std::numeric_limits<double>::infinity();
   for (int i = 0; i <= p.segment_count(); ++i) {
     const double t = p.key_time(i);
-    for (double u : {t, std::nextafter(t, -inf), std::nextafter(t, inf), t - 1e-6, t + 1e-6}) check_pose(p, u);
+    for (double u : {t, std::nextafter(t, -inf), std::nextafter(t, inf), t - 1e-6, t + 1e-6})
+      check_pose(p, u);
     if (i < p.segment_count()) {
       const double t_next = p.key_time(i + 1);
       check_pose(p, t + (t_next - t) / 3);
@@ -100,17 +104,59 @@ void check_path(const CameraPath& p) {
   check_frames(p);
 }
 
+// What the loader promises about every path it accepts (SPEC §3,
+// path_loader.h). The field of view between keys is not checked: bezier and
+// lagrange overshoot the keys' values (170° then 169° nine seconds later
+// reaches 361°); that is for the path maths to decide, not the loader.
+void check_spec(const path::PathSpec& s) {
+  PATHCAST_FUZZ_CHECK(s.keys.size() >= 2, "a path of fewer than 2 keys");
+  PATHCAST_FUZZ_CHECK(s.fps > 0 && std::isfinite(s.fps), "fps not positive and finite");
+  for (std::size_t i = 0; i < s.keys.size(); ++i) {
+    const path::Keyframe& k = s.keys[i];
+    const std::string at = "keys[" + std::to_string(i) + "]";
+    PATHCAST_FUZZ_CHECK(std::abs(k.t) <= io::kMaxCoordinate, at + ": time out of range");
+    PATHCAST_FUZZ_CHECK(i == 0 || k.t > s.keys[i - 1].t, at + ": time not after the previous key's");
+    for (int c = 0; c < 3; ++c)
+      PATHCAST_FUZZ_CHECK(std::abs(k.position[c]) <= io::kMaxCoordinate, at + ": position");
+    PATHCAST_FUZZ_CHECK(k.fov_deg > 0 && k.fov_deg < 180, at + ": fov out of (0, 180)");
+    const double norm = glm::length(k.orientation);
+    PATHCAST_FUZZ_CHECK(std::abs(norm - 1.0) < 1e-12, at + ": orientation not normalised");
+    for (const auto& h : {k.handles.in, k.handles.out})
+      if (h)
+        for (int c = 0; c < 3; ++c)
+          PATHCAST_FUZZ_CHECK(std::abs((*h)[c]) <= io::kMaxCoordinate, at + ": handle");
+  }
+  PATHCAST_FUZZ_CHECK(!s.keys.front().handles.in || s.loop, "'in' on the first key of an open path");
+  PATHCAST_FUZZ_CHECK(!s.keys.back().handles.out || s.loop, "'out' on the last key of an open path");
+  if (s.loop) PATHCAST_FUZZ_CHECK(s.duration > s.keys.back().t, "a loop ending before its last key");
+}
+
+bool same_keys(const path::PathSpec& a, const path::PathSpec& b) {
+  if (a.keys.size() != b.keys.size() || a.fps != b.fps || a.loop != b.loop || a.duration != b.duration ||
+      a.orientation != b.orientation || a.position != b.position)
+    return false;
+  for (std::size_t i = 0; i < a.keys.size(); ++i) {
+    const path::Keyframe &p = a.keys[i], &q = b.keys[i];
+    if (p.t != q.t || p.position != q.position || p.orientation != q.orientation || p.fov_deg != q.fov_deg ||
+        p.handles.in != q.handles.in || p.handles.out != q.handles.out)
+      return false;
+  }
+  return true;
+}
+
 void evaluate(const path::PathSpec& spec) {
   using path::OrientationMethod;
   using path::PositionMethod;
-  for (OrientationMethod o : {OrientationMethod::Slerp, OrientationMethod::Squad, OrientationMethod::SquadUniform})
+  for (OrientationMethod o :
+       {OrientationMethod::Slerp, OrientationMethod::Squad, OrientationMethod::SquadUniform})
     for (PositionMethod m : {PositionMethod::Linear, PositionMethod::Bezier, PositionMethod::Lagrange}) {
       if (spec.loop && m == PositionMethod::Lagrange) continue;  // an error by SPEC §4
       try {
         check_path(CameraPath(spec, o, m));
       } catch (const std::exception& e) {
         pathcast::fuzz::finding(std::string("a path the loader accepted fails in CameraPath (") +
-                                std::string(to_string(o)) + "/" + std::string(to_string(m)) + "): " + e.what());
+                                std::string(to_string(o)) + "/" + std::string(to_string(m)) +
+                                "): " + e.what());
       }
     }
 }
@@ -121,13 +167,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   path::PathSpec spec;
   io::Diagnostics diagnostics;
-  const bool ok = pathcast::fuzz::accepts("parse_camera_path", [&] {
-    spec = io::parse_camera_path(text, "fuzz.yaml", diagnostics);
-  });
+  const bool ok = pathcast::fuzz::accepts(
+      "parse_camera_path", [&] { spec = io::parse_camera_path(text, "fuzz.yaml", diagnostics); }, text);
   for (const io::Diagnostic& d : diagnostics.warnings()) {
     const std::string line = io::format_warning(d);
     PATHCAST_FUZZ_CHECK(line.find('\n') == std::string::npos, "warning is not one line: " + line);
+    PATHCAST_FUZZ_CHECK(d.where.line >= 1 && d.where.column >= 1, "warning without a place: " + line);
   }
-  if (ok) evaluate(spec);
+  if (!ok) return 0;
+  check_spec(spec);
+  // The same text reads the same way twice (no hidden state in the loader).
+  io::Diagnostics again;
+  const path::PathSpec second = io::parse_camera_path(text, "fuzz.yaml", again);
+  PATHCAST_FUZZ_CHECK(same_keys(spec, second) && again.warnings().size() == diagnostics.warnings().size(),
+                      "the same text read twice gave two paths");
+  evaluate(spec);
   return 0;
 }

@@ -12,6 +12,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "fuzz_check.h"
@@ -26,13 +27,22 @@ namespace {
 using namespace pathcast;
 using io::YamlMap;
 using io::YamlNode;
-using pathcast::fuzz::accepts;
 
-constexpr std::array<std::string_view, 6> kNames = {"camera-path", "position", "look_at", "fov_deg", "keys", "t"};
+// The input being walked: every error must point into it.
+std::string_view g_text;
+
+template <class F>
+bool accepts(const char* what, F&& f) {
+  return pathcast::fuzz::accepts(what, std::forward<F>(f), g_text);
+}
+
+constexpr std::array<std::string_view, 6> kNames = {"camera-path", "position", "look_at",
+                                                    "fov_deg",     "keys",     "t"};
 
 void check_mark(const YamlNode& n) {
   const SourceMark m = n.mark();
-  PATHCAST_FUZZ_CHECK(m.line >= 0 && m.column >= 0 && (m.line > 0) == (m.column > 0), "bad mark for " + n.field());
+  PATHCAST_FUZZ_CHECK(m.line >= 0 && m.column >= 0 && (m.line > 0) == (m.column > 0),
+                      "bad mark for " + n.field());
 }
 
 void try_scalar(const YamlNode& n) {
@@ -46,13 +56,15 @@ void try_scalar(const YamlNode& n) {
   accepts("number>0", [&] { n.number([](double v) { return v > 0; }, "a number > 0"); });
   accepts("integer", [&] {
     const std::int64_t v = n.integer();
-    PATHCAST_FUZZ_CHECK(std::strtoll(n.yaml().Scalar().c_str(), nullptr, 10) == v, "integer() differs from its text");
+    PATHCAST_FUZZ_CHECK(std::strtoll(n.yaml().Scalar().c_str(), nullptr, 10) == v,
+                        "integer() differs from its text");
   });
   accepts("boolean", [&] { n.boolean(); });
   accepts("text", [&] { n.text(); });
   accepts("choice", [&] {
     const std::size_t i = n.choice(kNames);
-    PATHCAST_FUZZ_CHECK(i < kNames.size() && kNames[i] == n.yaml().Scalar(), "choice() returned another name");
+    PATHCAST_FUZZ_CHECK(i < kNames.size() && kNames[i] == n.yaml().Scalar(),
+                        "choice() returned another name");
   });
 }
 
@@ -70,7 +82,8 @@ void walk(const YamlNode& n, int& budget) {
 
   try_scalar(n);
   accepts("numbers<3>", [&] {
-    for (double v : n.numbers<3>()) PATHCAST_FUZZ_CHECK(std::isfinite(v), "numbers<3>() gave a non-finite value");
+    for (double v : n.numbers<3>())
+      PATHCAST_FUZZ_CHECK(std::isfinite(v), "numbers<3>() gave a non-finite value");
   });
   accepts("numbers<4>", [&] { n.numbers<4>([](double v) { return v >= 0; }, "a number >= 0"); });
 
@@ -107,6 +120,7 @@ void walk(const YamlNode& n, int& budget) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
+  g_text = text;
   accepts("YamlDocument", [&] {
     const io::YamlDocument doc = io::YamlDocument::parse(text, "fuzz.yaml");
     if (doc.empty()) return;

@@ -1,5 +1,6 @@
 #include "io/yaml_node.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -10,8 +11,6 @@ namespace pathcast::io {
 
 namespace {
 
-constexpr std::size_t kShownChars = 40;  // longer scalars are cut in messages
-
 // How a scalar was written: plain (`1.5`), quoted (`"1.5"`) or with an
 // explicit tag (`!!float 1.5`). yaml-cpp reports these as the tags "?", "!"
 // and the full tag name.
@@ -21,12 +20,15 @@ bool has_tag(const YAML::Node& n, std::string_view short_name) {
   return n.Tag() == std::string("tag:yaml.org,2002:") + std::string(short_name);
 }
 
-// Printable, short, one line: control characters become \xNN.
-std::string shown(std::string_view s) {
+}  // namespace
+
+std::string shown(std::string_view s, std::size_t max_chars) {
   std::string out;
-  std::size_t chars = 0;
-  for (std::size_t i = 0; i < s.size() && chars < kShownChars; ++i) {
+  std::size_t chars = 0, i = 0;
+  for (; i < s.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(s[i]);
+    // Cut only before a character's first byte, never inside its UTF-8 sequence.
+    if ((c & 0xc0) != 0x80 && chars++ == max_chars) break;
     if (c < 0x20 || c == 0x7f) {
       char buf[8];
       std::snprintf(buf, sizeof buf, "\\x%02x", c);
@@ -34,11 +36,12 @@ std::string shown(std::string_view s) {
     } else {
       out += static_cast<char>(c);
     }
-    if ((c & 0xc0) != 0x80) ++chars;  // count UTF-8 lead bytes, not continuation bytes
   }
-  if (chars >= kShownChars && out.size() < s.size()) out += "…";
+  if (i < s.size()) out += "…";
   return out;
 }
+
+namespace {
 
 // YAML 1.2 core-schema decimal: [-+]? (digits [. digits?] | . digits) ([eE] [-+]? digits)?
 bool is_decimal(std::string_view s) {
@@ -87,14 +90,35 @@ std::string join_field(std::string_view parent, std::string_view key) {
   return std::string(parent) + "." + std::string(key);
 }
 
-YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string field)
-    : node_(std::move(node)), mark_(node_.Mark()), file_(std::move(file)), field_(std::move(field)) {}
+YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string field,
+                   std::shared_ptr<const std::string> text)
+    : node_(std::move(node)),
+      mark_(node_.Mark()),
+      file_(std::move(file)),
+      field_(std::move(field)),
+      text_(std::move(text)) {}
 
-SourceMark YamlNode::mark() const {
-  const YAML::Mark& m = mark_;
-  if (m.is_null()) return {*file_, 0, 0};
-  return {*file_, m.line + 1, m.column + 1};
+SourceMark source_mark(const std::string& file, const std::string* text, const YAML::Mark& m) {
+  if (m.is_null()) return {file, 0, 0};
+  if (!text || m.pos < 0) return {file, m.line + 1, m.column + 1};
+  std::size_t pos = static_cast<std::size_t>(m.pos);
+  int line = m.line + 1;
+  if (pos > text->size()) {
+    // yaml-cpp reads ahead past the end (an escape cut short by the end of
+    // the file, "\U0"): report the end of the last line.
+    pos = text->size();
+    if (pos > 0 && (*text)[pos - 1] == '\n') --pos;
+    line = 1 + static_cast<int>(
+                   std::count(text->begin(), text->begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
+  }
+  const std::size_t newline = pos == 0 ? std::string::npos : text->rfind('\n', pos - 1);
+  const std::size_t start = newline == std::string::npos ? 0 : newline + 1;
+  int column = 1;
+  for (std::size_t i = start; i < pos; ++i) column += (static_cast<unsigned char>((*text)[i]) & 0xc0) != 0x80;
+  return {file, line, column};
 }
+
+SourceMark YamlNode::mark() const { return source_mark(*file_, text_.get(), mark_); }
 
 std::string YamlNode::describe() const {
   switch (node_.Type()) {
@@ -204,7 +228,7 @@ std::size_t YamlNode::choice(std::span<const std::string_view> names) const {
 }
 
 YamlNode YamlNode::child(const YAML::Node& node, std::string field) const {
-  return YamlNode(node, file_, std::move(field));
+  return YamlNode(node, file_, std::move(field), text_);
 }
 
 YamlNode YamlNode::placed_at(const YAML::Mark& mark) const {

@@ -151,6 +151,11 @@ const std::vector<BadCase> kCases = {
     {"invalid_utf8.yaml", 2, 7, {"not a YAML text file", "byte 0xe9"}},
     {"deep_nesting.yaml", 2, 1207, {"nesting too deep"}},
     {"two_documents.yaml", 10, 1, {"a second YAML document", "exactly one document"}},
+    // Found by fuzzing (fuzz/): each was a hang, a crash or a wrong message.
+    {"stray_comma.yaml", 3, 125, {"invalid YAML", "',' outside a [ ] list or { } map"}},
+    {"key_control_chars.yaml", 4, 1, {"unknown key 'keys\\x0d\\x0a'", "(did you mean 'keys'?)"}},
+    {"column_after_utf8.yaml", 4, 50, {"interpolation.orientation", "found 'sqaud'"}},
+    {"escape_cut_short.yaml", 4, 11, {"invalid YAML", "hex number"}},
 };
 
 std::string one_line_error(const pathcast::testing::RunResult& r) {
