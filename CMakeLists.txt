@@ -47,6 +47,8 @@ add_subdirectory(renderer/path)
 add_subdirectory(renderer/scene)
 add_subdirectory(renderer/render)
 add_subdirectory(renderer/io)
+add_subdirectory(renderer/output)
+add_subdirectory(renderer/plot)
 add_subdirectory(renderer/app)
 
 if(PATHCAST_BUILD_TESTS OR PATHCAST_BUILD_FUZZERS)

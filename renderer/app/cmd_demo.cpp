@@ -55,7 +55,7 @@ int run_demo(const DemoOptions& o) {
   RenderRequest request{camera,
                         settings,
                         all_frames(camera),
-                        io::OutputPattern((dir / "frame_####.png").string()),
+                        output::OutputPattern((dir / "frame_####.png").string()),
                         /*force=*/true,
                         dir / "demo.mp4",
                         o.quiet ? ProgressMode::Quiet : ProgressMode::Auto};

@@ -16,7 +16,7 @@
 #include "app/metrics_table.h"
 #include "base/error.h"
 #include "io/diagnostics.h"
-#include "io/metrics_json.h"
+#include "output/metrics_json.h"
 #include "io/path_loader.h"
 #include "path/camera_path.h"
 #include "path/metrics.h"
@@ -46,7 +46,7 @@ int run_metrics(const MetricsOptions& options) {
       throw Error(ExitCode::Usage, "--position: lagrange is not available on a loop");
 
   const path::CameraPath file_path(spec);
-  io::MetricsReport report;
+  output::MetricsReport report;
   report.path = options.path;
   report.duration = file_path.end_time() - file_path.start_time();
   report.keys = static_cast<int>(spec.keys.size());
@@ -58,7 +58,7 @@ int run_metrics(const MetricsOptions& options) {
     report.position.push_back(path::position_metrics(path::CameraPath(spec, spec.orientation, p)));
 
   if (options.json) {
-    std::fprintf(stdout, "%s\n", io::to_json(report).dump(2).c_str());
+    std::fprintf(stdout, "%s\n", output::to_json(report).dump(2).c_str());
   } else {
     print_metrics_table(stdout, report, key_labels(file_path, report.keys));
   }

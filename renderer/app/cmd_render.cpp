@@ -60,7 +60,7 @@ int run_render(const RenderCommandOptions& o) {
     throw_usage_error("--png/--exr add output files; --no-output writes none");
   if (r.no_output && !r.video.empty())
     throw_usage_error("--video encodes the frame files; --no-output writes none");
-  std::optional<io::OutputPattern> pattern;
+  std::optional<output::OutputPattern> pattern;
   if (!r.no_output) pattern.emplace(o.output, r.png, r.exr);
 
   // 2. The input files (65, 66).

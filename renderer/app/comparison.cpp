@@ -12,11 +12,11 @@
 #include "app/method_list.h"
 #include "app/metrics_table.h"
 #include "base/error.h"
-#include "io/atomic_file.h"
-#include "io/compose_frame.h"
-#include "io/plot_output.h"
-#include "io/plot_raster.h"
-#include "io/video.h"
+#include "output/atomic_file.h"
+#include "plot/compose_frame.h"
+#include "plot/plot_output.h"
+#include "plot/plot_raster.h"
+#include "output/video.h"
 #include "path/metrics.h"
 
 namespace pathcast::app {
@@ -65,8 +65,8 @@ void check_complete_frames_fit(const RenderRequest& render, const FramePlan& pla
                       ": use --force to re-render, or another output directory");
 }
 
-io::MetricsReport measure(const ComparisonRequest& request, const std::vector<RenderRequest>& renders) {
-  io::MetricsReport report;
+output::MetricsReport measure(const ComparisonRequest& request, const std::vector<RenderRequest>& renders) {
+  output::MetricsReport report;
   report.path = request.path_name;
   const path::CameraPath& first = renders.front().camera;
   report.duration = first.end_time() - first.start_time();
@@ -77,12 +77,12 @@ io::MetricsReport measure(const ComparisonRequest& request, const std::vector<Re
   return report;
 }
 
-void write_metrics_json(const io::MetricsReport& report, const path::CameraPath& camera,
+void write_metrics_json(const output::MetricsReport& report, const path::CameraPath& camera,
                         const fs::path& file) {
-  nlohmann::ordered_json doc = io::to_json(report);
+  nlohmann::ordered_json doc = output::to_json(report);
   doc["key_times"] = path::interior_key_times(camera);  // the times of omega_jumps / velocity_jumps
   const std::string text = doc.dump(2) + "\n";
-  io::write_file_atomically(file, {reinterpret_cast<const unsigned char*>(text.data()), text.size()});
+  output::write_file_atomically(file, {reinterpret_cast<const unsigned char*>(text.data()), text.size()});
 }
 
 }  // namespace
@@ -117,7 +117,7 @@ ComparisonJob::ComparisonJob(ComparisonRequest request)
         throw_usage_error("frame " + std::to_string(k) + " is outside the path's frames 0-" +
                           std::to_string(camera.frame_count() - 1));
     renders_.push_back(RenderRequest{std::move(camera), r.settings, std::move(frames),
-                                     io::OutputPattern((r.dir / method_name(m) / "frame_####.png").string()),
+                                     output::OutputPattern((r.dir / method_name(m) / "frame_####.png").string()),
                                      r.force, std::nullopt, r.progress});
     check_outputs_writable(renders_.back());
   }
@@ -127,7 +127,7 @@ ComparisonJob::ComparisonJob(ComparisonRequest request)
 }
 
 fs::path ComparisonJob::composed_frame(int frame) const {
-  return composed_.path(frame, io::ImageFormat::Png);
+  return composed_.path(frame, output::ImageFormat::Png);
 }
 
 ComparisonResult ComparisonJob::run(const render::EmbreeScene& scene) const {
@@ -139,13 +139,13 @@ ComparisonResult ComparisonJob::run(const render::EmbreeScene& scene) const {
 
   // 1. The numbers and the plots first: cheap, and there even if the render is stopped.
   result.metrics = measure(r, renders_);
-  std::vector<io::NamedPath> named;
+  std::vector<plot::NamedPath> named;
   for (std::size_t i = 0; i < renders_.size(); ++i)
     named.push_back({method_name(r.methods[i]), renders_[i].camera});
   write_metrics_json(result.metrics, renders_.front().camera, r.dir / "metrics.json");
-  io::write_angular_speed_plot(named, r.dir / "angular_speed");
-  io::write_angular_accel_plot(named, r.dir / "angular_accel");
-  io::write_topdown_plot(named, r.dir / "path_topdown");
+  plot::write_angular_speed_plot(named, r.dir / "angular_speed");
+  plot::write_angular_accel_plot(named, r.dir / "angular_accel");
+  plot::write_topdown_plot(named, r.dir / "path_topdown");
 
   // 2. Each method's frames (resumable). A composed frame is redone when any
   //    of its panels was rendered now.
@@ -173,14 +173,14 @@ ComparisonResult ComparisonJob::run(const render::EmbreeScene& scene) const {
   }
 
   // 3. Composition, on all cores (compose() is const and stateless).
-  const io::ComparisonComposer composer(named, r.settings.width, r.settings.height);
+  const plot::ComparisonComposer composer(named, r.settings.width, r.settings.height);
   std::vector<int> to_compose;
   std::vector<fs::path> finals;
   for (int k : frames) {
     finals.push_back(composed_frame(k));
-    if (r.force || fresh.count(k) || !io::final_exists(composed_frame(k))) to_compose.push_back(k);
+    if (r.force || fresh.count(k) || !output::final_exists(composed_frame(k))) to_compose.push_back(k);
   }
-  io::remove_stale_temporaries(finals);
+  output::remove_stale_temporaries(finals);
   if (!quiet)
     std::fprintf(stderr, "pathcast compare: composing %zu frames of %dx%d\n", to_compose.size(),
                  composer.width(), composer.height());
@@ -200,14 +200,14 @@ ComparisonResult ComparisonJob::run(const render::EmbreeScene& scene) const {
       const OIIO::ImageBuf frame = composer.compose(pointers, renders_.front().camera.frame_time(k));
       const double compose_seconds = seconds_since(t0);
       const auto t1 = Clock::now();
-      io::write_file_atomically(composed_frame(k), io::encode_png(frame));
+      output::write_file_atomically(composed_frame(k), plot::encode_png(frame));
       progress.frame_done(compose_seconds, seconds_since(t1));
       ++composed;
     });
   }
   result.composed = composed.load();
   if (StopOnSignals::requested() != 0) {
-    io::remove_stale_temporaries(finals);
+    output::remove_stale_temporaries(finals);
     result.stop_signal = StopOnSignals::requested();
     result.seconds = seconds_since(start);
     return result;
@@ -215,9 +215,9 @@ ComparisonResult ComparisonJob::run(const render::EmbreeScene& scene) const {
 
   // 4. The video, at the path's frame rate.
   result.video = r.dir / "compare.mp4";
-  io::VideoSettings video;
+  output::VideoSettings video;
   video.fps = renders_.front().camera.fps();
-  io::encode_video(finals, result.video, video);
+  output::encode_video(finals, result.video, video);
 
   // 5. The table.
   if (r.table) {

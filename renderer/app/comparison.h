@@ -22,7 +22,7 @@
 
 #include "app/progress.h"
 #include "app/render_job.h"
-#include "io/metrics_json.h"
+#include "output/metrics_json.h"
 #include "path/keyframes.h"
 #include "render/embree_scene.h"
 #include "scene/scene.h"
@@ -47,7 +47,7 @@ struct ComparisonResult {
   int composed = 0;      // composed frames written
   int stop_signal = 0;   // SIGINT/SIGTERM that stopped the job early, else 0
   double seconds = 0.0;  // wall time of run()
-  io::MetricsReport metrics;
+  output::MetricsReport metrics;
   std::filesystem::path video;  // DIR/compare.mp4 (written unless stopped)
 };
 
@@ -78,7 +78,7 @@ class ComparisonJob {
  private:
   ComparisonRequest request_;
   std::vector<RenderRequest> renders_;
-  io::OutputPattern composed_;
+  output::OutputPattern composed_;
 };
 
 // ComparisonJob(request).run(scene): the demo's one call.

@@ -56,7 +56,7 @@ std::vector<std::string> key_labels(const path::CameraPath& path, int keys) {
   return labels;
 }
 
-void print_metrics_table(std::FILE* out, const io::MetricsReport& report,
+void print_metrics_table(std::FILE* out, const output::MetricsReport& report,
                          const std::vector<std::string>& keys) {
   std::fprintf(out, "%s: %d keys, %g s\n\n", report.path.c_str(), report.keys, report.duration);
   std::vector<std::string> columns;

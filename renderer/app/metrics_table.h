@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "io/metrics_json.h"
+#include "output/metrics_json.h"
 #include "path/camera_path.h"
 
 namespace pathcast::app {
@@ -17,7 +17,7 @@ namespace pathcast::app {
 // (on a loop key 0, at the seam, comes first).
 std::vector<std::string> key_labels(const path::CameraPath& path, int keys);
 
-void print_metrics_table(std::FILE* out, const io::MetricsReport& report,
+void print_metrics_table(std::FILE* out, const output::MetricsReport& report,
                          const std::vector<std::string>& keys);
 
 }  // namespace pathcast::app

@@ -12,10 +12,10 @@
 #include "app/interrupt.h"
 #include "app/version.h"
 #include "base/error.h"
-#include "io/atomic_file.h"
-#include "io/frame_writer.h"
-#include "io/video.h"
-#include "io/write_queue.h"
+#include "output/atomic_file.h"
+#include "output/frame_writer.h"
+#include "output/video.h"
+#include "output/write_queue.h"
 #include "render/frame_renderer.h"
 
 namespace pathcast::app {
@@ -67,10 +67,10 @@ void check_outputs_writable(const RenderRequest& request) {
   if (request.output) {
     std::set<fs::path> dirs;  // a pattern may put its placeholder in a directory name
     for (int k : request.frames)
-      for (const io::OutputTarget& t : request.output->targets(k)) dirs.insert(t.path.parent_path());
+      for (const output::OutputTarget& t : request.output->targets(k)) dirs.insert(t.path.parent_path());
     for (const fs::path& d : dirs) check_directory(d, "frames");
     for (int k : request.frames)
-      for (const io::OutputTarget& t : request.output->targets(k)) {
+      for (const output::OutputTarget& t : request.output->targets(k)) {
         std::error_code ec;
         if (fs::is_directory(t.path, ec))
           throw Error(ExitCode::CantCreate, "cannot write frame " + std::to_string(k) + " to " +
@@ -91,8 +91,8 @@ FramePlan plan_frames(const RenderRequest& request) {
   for (int k : request.frames) {
     bool complete = request.output && !request.force;
     if (complete)
-      for (const io::OutputTarget& t : request.output->targets(k))
-        complete = complete && io::final_exists(t.path);
+      for (const output::OutputTarget& t : request.output->targets(k))
+        complete = complete && output::final_exists(t.path);
     (complete ? plan.complete : plan.to_render).push_back(k);
   }
   return plan;
@@ -102,8 +102,8 @@ std::size_t remove_stale_temporaries(const RenderRequest& request) {
   if (!request.output) return 0;
   std::vector<fs::path> finals;
   for (int k : request.frames)
-    for (const io::OutputTarget& t : request.output->targets(k)) finals.push_back(t.path);
-  return io::remove_stale_temporaries(finals);
+    for (const output::OutputTarget& t : request.output->targets(k)) finals.push_back(t.path);
+  return output::remove_stale_temporaries(finals);
 }
 
 JobResult render_frames(const render::EmbreeScene& scene, const RenderRequest& request,
@@ -112,7 +112,7 @@ JobResult render_frames(const render::EmbreeScene& scene, const RenderRequest& r
   JobResult result;
   const auto start = Clock::now();
   Progress progress(static_cast<int>(plan.to_render.size()), request.progress);
-  io::WriteQueue queue(kQueueCapacity, kWriterThreads, [&progress](const io::FrameWritten& w) {
+  output::WriteQueue queue(kQueueCapacity, kWriterThreads, [&progress](const output::FrameWritten& w) {
     progress.frame_done(w.render_seconds, w.write_seconds);
   });
   const std::string orientation(path::to_string(request.camera.orientation_method()));
@@ -126,10 +126,10 @@ JobResult render_frames(const render::EmbreeScene& scene, const RenderRequest& r
     render::render_frame(scene, pose, request.settings, k, film);
     const double seconds = std::chrono::duration<double>(Clock::now() - frame_start).count();
     result.render_seconds += seconds;
-    std::vector<io::OutputTarget> targets;
+    std::vector<output::OutputTarget> targets;
     if (request.output) targets = request.output->targets(k);
     queue.push(std::move(film),
-               io::make_frame_metadata(k, pose, orientation, position, PATHCAST_VERSION_STRING),
+               output::make_frame_metadata(k, pose, orientation, position, PATHCAST_VERSION_STRING),
                std::move(targets), seconds);
     ++result.rendered;
   }
@@ -145,9 +145,9 @@ void encode_job_video(const RenderRequest& request) {
   std::vector<fs::path> sources;
   sources.reserve(request.frames.size());
   for (int k : request.frames) sources.push_back(request.output->video_source(k));
-  io::VideoSettings settings;
+  output::VideoSettings settings;
   settings.fps = request.camera.fps();
-  io::encode_video(sources, *request.video, settings);
+  output::encode_video(sources, *request.video, settings);
 }
 
 }  // namespace pathcast::app

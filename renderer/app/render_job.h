@@ -12,7 +12,7 @@
 //   4. build the scene once (render::EmbreeScene), render_frames, then
 //      encode_job_video.
 // Rendering overlaps writing: frames are rendered in order on the TBB pool
-// and handed to an io::WriteQueue whose threads encode and write them.
+// and handed to an output::WriteQueue whose threads encode and write them.
 #pragma once
 
 #include <cstddef>
@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "app/progress.h"
-#include "io/output_pattern.h"
+#include "output/output_pattern.h"
 #include "path/camera_path.h"
 #include "render/embree_scene.h"
 #include "scene/scene.h"
@@ -32,7 +32,7 @@ struct RenderRequest {
   path::CameraPath camera;                     // with the interpolation methods to render
   scene::RenderSettings settings;              // the scene's, after command-line overrides
   std::vector<int> frames;                     // frame numbers this process owns (range, shard), ascending
-  std::optional<io::OutputPattern> output;     // none: render and discard (--no-output)
+  std::optional<output::OutputPattern> output;     // none: render and discard (--no-output)
   bool force = false;                          // re-render frames already complete on disk
   std::optional<std::filesystem::path> video;  // encoded from every frame of the path afterwards
   ProgressMode progress = ProgressMode::Auto;

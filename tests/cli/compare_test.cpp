@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "../plots/xml_check.h"
-#include "io/compose_frame.h"
+#include "plot/compose_frame.h"
 #include "io/diagnostics.h"
 #include "io/path_loader.h"
 #include "path/camera_path.h"
@@ -139,9 +139,9 @@ TEST_F(CompareCli, VideoPanelsMetricsPlotsAndResume) {
   ASSERT_EQ(frames, 13);  // t = 0, 1/6, ..., 2 s
 
   // The composer the command used: its geometry tells where the panels are.
-  std::vector<pathcast::io::NamedPath> named;
+  std::vector<pathcast::plot::NamedPath> named;
   for (std::size_t i = 0; i < names.size(); ++i) named.push_back({names[i], cameras[i]});
-  const pathcast::io::ComparisonComposer composer(named, kW, kH);
+  const pathcast::plot::ComparisonComposer composer(named, kW, kH);
   EXPECT_EQ(composer.width(), 3 * kW);
   EXPECT_EQ(composer.height() % 2, 0);
 
@@ -233,7 +233,7 @@ TEST_F(CompareCli, VideoPanelsMetricsPlotsAndResume) {
   // 4. The plots: SVG well-formed with one curve per method, PNG readable.
   for (const char* stem : {"angular_speed", "angular_accel", "path_topdown"}) {
     const std::string svg = slurp(out / (std::string(stem) + ".svg"));
-    const auto doc = pathcast::io::testing::XmlParser(svg).parse();
+    const auto doc = pathcast::plot::testing::XmlParser(svg).parse();
     ASSERT_TRUE(doc.ok) << stem << ": " << doc.error;
     EXPECT_EQ(doc.root.name, "svg");
     const Rgb8 png = read_rgb8(out / (std::string(stem) + ".png"));
@@ -246,7 +246,7 @@ TEST_F(CompareCli, VideoPanelsMetricsPlotsAndResume) {
   // One curve per method, named by it (|ω| and |α|), and one group of view
   // arrows per method on the shared position curve (top-down).
   auto named_elements = [&](const char* stem, const char* tag, const std::string& cls) {
-    const auto doc = pathcast::io::testing::XmlParser(slurp(out / (std::string(stem) + ".svg"))).parse();
+    const auto doc = pathcast::plot::testing::XmlParser(slurp(out / (std::string(stem) + ".svg"))).parse();
     std::vector<std::string> found;
     for (const auto* e : doc.root.find_all(tag))
       if (e->attr("class") == cls) found.push_back(e->attr("data-name"));

@@ -11,8 +11,8 @@
 #include <fstream>
 
 #include "base/error.h"
-#include "io/atomic_file.h"
-#include "io/frame_writer.h"
+#include "output/atomic_file.h"
+#include "output/frame_writer.h"
 #include "output_test_util.h"
 
 namespace pathcast {
@@ -49,28 +49,28 @@ TEST(AtomicFile, WritesCompleteFileAndCreatesDirectories) {
   TempDir dir;
   const fs::path file = dir / "a/b/c/out.bin";
   const auto bytes = pattern_bytes(100000);
-  io::write_file_atomically(file, bytes);
+  output::write_file_atomically(file, bytes);
   EXPECT_EQ(testing::read_bytes(file), bytes);
-  EXPECT_TRUE(io::final_exists(file));
+  EXPECT_TRUE(output::final_exists(file));
   // Only the final file: no temporary left in the directory.
   EXPECT_EQ(testing::list_names(file.parent_path()), std::vector<std::string>{"out.bin"});
   // Overwriting replaces the whole file, also with a shorter one.
-  io::write_file_atomically(file, pattern_bytes(10));
+  output::write_file_atomically(file, pattern_bytes(10));
   EXPECT_EQ(testing::read_bytes(file), pattern_bytes(10));
 }
 
 TEST(AtomicFile, TemporaryNamesAreUniqueAndRecognised) {
-  const fs::path a = io::temporary_path_for("out/frame_0007.exr");
-  const fs::path b = io::temporary_path_for("out/frame_0007.exr");
+  const fs::path a = output::temporary_path_for("out/frame_0007.exr");
+  const fs::path b = output::temporary_path_for("out/frame_0007.exr");
   EXPECT_NE(a, b);
   EXPECT_EQ(a.parent_path(), fs::path("out"));
   const std::string name = a.filename().string();
   EXPECT_EQ(name.rfind(".frame_0007.exr.tmp-" + std::to_string(::getpid()) + "-", 0), 0u) << name;
-  EXPECT_TRUE(io::is_temporary_of(name, "frame_0007.exr"));
-  EXPECT_FALSE(io::is_temporary_of(name, "frame_0008.exr"));
-  EXPECT_FALSE(io::is_temporary_of(".frame_0007.exr.tmp-12", "frame_0007.exr"));
-  EXPECT_FALSE(io::is_temporary_of(".frame_0007.exr.tmp-12-x", "frame_0007.exr"));
-  EXPECT_FALSE(io::is_temporary_of("frame_0007.exr", "frame_0007.exr"));
+  EXPECT_TRUE(output::is_temporary_of(name, "frame_0007.exr"));
+  EXPECT_FALSE(output::is_temporary_of(name, "frame_0008.exr"));
+  EXPECT_FALSE(output::is_temporary_of(".frame_0007.exr.tmp-12", "frame_0007.exr"));
+  EXPECT_FALSE(output::is_temporary_of(".frame_0007.exr.tmp-12-x", "frame_0007.exr"));
+  EXPECT_FALSE(output::is_temporary_of("frame_0007.exr", "frame_0007.exr"));
 }
 
 TEST(AtomicFile, DirectoryUnderARegularFileIs73) {
@@ -79,7 +79,7 @@ TEST(AtomicFile, DirectoryUnderARegularFileIs73) {
   TempDir dir;
   touch(dir / "somefile");
   const fs::path file = dir / "somefile/sub/out.exr";
-  const std::string msg = expect_cant_create([&] { io::write_file_atomically(file, pattern_bytes(10)); }, "somefile");
+  const std::string msg = expect_cant_create([&] { output::write_file_atomically(file, pattern_bytes(10)); }, "somefile");
   EXPECT_NE(msg.find("directory"), std::string::npos) << msg;
   EXPECT_FALSE(fs::exists(file));
   EXPECT_EQ(testing::list_names(dir.path()), std::vector<std::string>{"somefile"});
@@ -88,9 +88,9 @@ TEST(AtomicFile, DirectoryUnderARegularFileIs73) {
 TEST(AtomicFile, FinalNameThatIsADirectoryIs73AndLeavesNoTemporary) {
   TempDir dir;
   fs::create_directories(dir / "out.exr/inside");
-  expect_cant_create([&] { io::write_file_atomically(dir / "out.exr", pattern_bytes(10)); }, dir / "out.exr");
+  expect_cant_create([&] { output::write_file_atomically(dir / "out.exr", pattern_bytes(10)); }, dir / "out.exr");
   EXPECT_EQ(testing::list_names(dir.path()), std::vector<std::string>{"out.exr"});
-  EXPECT_FALSE(io::final_exists(dir / "out.exr"));  // a directory is not a complete frame
+  EXPECT_FALSE(output::final_exists(dir / "out.exr"));  // a directory is not a complete frame
 }
 
 // A tiny tmpfs: the frame does not fit, so write(2) or fsync(2) reports ENOSPC.
@@ -115,7 +115,7 @@ class FullDisk : public ::testing::Test {
 TEST_F(FullDisk, WriteBiggerThanTheDiskIs73WithNothingLeft) {
   const fs::path file = mnt_ / "frame_0001.bin";
   const std::string msg =
-      expect_cant_create([&] { io::write_file_atomically(file, pattern_bytes(1 << 20)); }, file);
+      expect_cant_create([&] { output::write_file_atomically(file, pattern_bytes(1 << 20)); }, file);
   EXPECT_NE(msg.find(std::strerror(ENOSPC)), std::string::npos) << msg;
   EXPECT_FALSE(fs::exists(file));
   EXPECT_TRUE(testing::list_names(mnt_).empty()) << "a temporary was left behind";
@@ -126,13 +126,13 @@ TEST_F(FullDisk, FrameBiggerThanTheDiskIs73WithNothingLeft) {
   render::Film film = testing::make_film(160, 120);
   for (std::size_t i = 0; i < film.depth.size(); ++i) film.depth[i] = static_cast<float>((i * 2654435761u) % 100003);
   const fs::path file = mnt_ / "frame_0002.exr";
-  ASSERT_GT(io::encode_exr(film, testing::test_metadata()).size(), 64u * 1024u);
-  expect_cant_create([&] { io::write_frame(film, testing::test_metadata(), {{file, io::ImageFormat::Exr}}); }, file);
+  ASSERT_GT(output::encode_exr(film, testing::test_metadata()).size(), 64u * 1024u);
+  expect_cant_create([&] { output::write_frame(film, testing::test_metadata(), {{file, output::ImageFormat::Exr}}); }, file);
   EXPECT_FALSE(fs::exists(file));
   EXPECT_TRUE(testing::list_names(mnt_).empty());
   // Small files still fit afterwards: the failed one freed its space.
-  io::write_file_atomically(mnt_ / "small.bin", pattern_bytes(1000));
-  EXPECT_TRUE(io::final_exists(mnt_ / "small.bin"));
+  output::write_file_atomically(mnt_ / "small.bin", pattern_bytes(1000));
+  EXPECT_TRUE(output::final_exists(mnt_ / "small.bin"));
 }
 
 TEST(AtomicFile, StaleTemporariesOfOwnFramesAreRemovedOthersKept) {
@@ -147,7 +147,7 @@ TEST(AtomicFile, StaleTemporariesOfOwnFramesAreRemovedOthersKept) {
   touch(out / ".frame_0001.exr.tmp-notanumber");  // not our naming: kept
   touch(out / "notes.txt");
   const std::size_t removed =
-      io::remove_stale_temporaries({out / "frame_0001.exr", out / "frame_0002.png", dir / "elsewhere/frame.exr"});
+      output::remove_stale_temporaries({out / "frame_0001.exr", out / "frame_0002.png", dir / "elsewhere/frame.exr"});
   EXPECT_EQ(removed, 3u);
   std::vector<std::string> names = testing::list_names(out);
   std::sort(names.begin(), names.end());
@@ -157,19 +157,19 @@ TEST(AtomicFile, StaleTemporariesOfOwnFramesAreRemovedOthersKept) {
 
 TEST(AtomicFile, FinalExistsOnlyForRegularFiles) {
   TempDir dir;
-  EXPECT_FALSE(io::final_exists(dir / "nope.exr"));
+  EXPECT_FALSE(output::final_exists(dir / "nope.exr"));
   touch(dir / "yes.exr");
-  EXPECT_TRUE(io::final_exists(dir / "yes.exr"));
-  EXPECT_FALSE(io::final_exists(dir.path()));
+  EXPECT_TRUE(output::final_exists(dir / "yes.exr"));
+  EXPECT_FALSE(output::final_exists(dir.path()));
 }
 
 TEST(AtomicFile, EnsureDirectoryIsMkdirP) {
   TempDir dir;
-  io::ensure_directory(dir / "x/y/z");
+  output::ensure_directory(dir / "x/y/z");
   EXPECT_TRUE(fs::is_directory(dir / "x/y/z"));
-  io::ensure_directory(dir / "x/y/z");  // existing: fine
+  output::ensure_directory(dir / "x/y/z");  // existing: fine
   touch(dir / "f");
-  expect_cant_create([&] { io::ensure_directory(dir / "f/g"); }, dir / "f/g");
+  expect_cant_create([&] { output::ensure_directory(dir / "f/g"); }, dir / "f/g");
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "base/error.h"
-#include "io/frame_writer.h"
+#include "output/frame_writer.h"
 #include "output_test_util.h"
 
 namespace pathcast {
@@ -41,7 +41,7 @@ TEST(Exr, ChannelsTypesAndValuesRoundTrip) {
   TempDir dir;
   const render::Film film = testing::make_film(37, 21);
   const auto file = dir / "frame_0007.exr";
-  io::write_frame(film, testing::test_metadata(), {{file, io::ImageFormat::Exr}});
+  output::write_frame(film, testing::test_metadata(), {{file, output::ImageFormat::Exr}});
 
   const ReadBack r = read_exr(file);
   ASSERT_EQ(r.spec.width, 37);
@@ -81,9 +81,9 @@ TEST(Exr, ChannelsTypesAndValuesRoundTrip) {
 
 TEST(Exr, MetadataReadsBack) {
   TempDir dir;
-  const io::FrameMetadata meta = testing::test_metadata(12);
+  const output::FrameMetadata meta = testing::test_metadata(12);
   const auto file = dir / "f.exr";
-  io::write_frame(testing::make_film(8, 6), meta, {{file, io::ImageFormat::Exr}});
+  output::write_frame(testing::make_film(8, 6), meta, {{file, output::ImageFormat::Exr}});
   auto in = OIIO::ImageInput::open(file.string());
   ASSERT_TRUE(in);
   const OIIO::ImageSpec& s = in->spec();
@@ -163,7 +163,7 @@ TEST(Exr, MetadataFromAPose) {
   pose.position = {1, 2, 3};
   pose.orientation = glm::dquat(0.5, 0.5, 0.5, 0.5);
   pose.fov_deg = 35;
-  const io::FrameMetadata m = io::make_frame_metadata(9, pose, "slerp", "linear", "9.9");
+  const output::FrameMetadata m = output::make_frame_metadata(9, pose, "slerp", "linear", "9.9");
   EXPECT_EQ(m.frame, 9);
   EXPECT_EQ(m.time, 1.25);
   EXPECT_EQ(m.position, pose.position);
@@ -177,7 +177,7 @@ TEST(Exr, MetadataFromAPose) {
 TEST(Exr, WorldToCameraInvertsThePose) {
   const glm::dvec3 p(0.3, -1.2, 4.0);
   const glm::dquat q = glm::normalize(glm::dquat(0.9, 0.1, -0.3, 0.2));
-  const glm::dmat4 w2c = io::world_to_camera(p, q);
+  const glm::dmat4 w2c = output::world_to_camera(p, q);
   // A camera-space point mapped to world by [R|p] comes back.
   const glm::dvec3 cam(0.5, -0.25, -3.0);
   const glm::dvec3 world = q * cam + p;
@@ -193,22 +193,22 @@ TEST(Exr, SameFrameIsSameBytes) {
   const render::Film film = testing::make_film(64, 40);
   const auto a = dir / "a" / "frame_0003.exr";
   const auto b = dir / "b" / "frame_0003.exr";
-  io::write_frame(film, testing::test_metadata(3), {{a, io::ImageFormat::Exr}});
-  io::write_frame(film, testing::test_metadata(3), {{b, io::ImageFormat::Exr}});
+  output::write_frame(film, testing::test_metadata(3), {{a, output::ImageFormat::Exr}});
+  output::write_frame(film, testing::test_metadata(3), {{b, output::ImageFormat::Exr}});
   const auto ba = testing::read_bytes(a), bb = testing::read_bytes(b);
   ASSERT_FALSE(ba.empty());
   EXPECT_EQ(ba, bb);
   // And the encoding is what is on disk.
-  EXPECT_EQ(io::encode_exr(film, testing::test_metadata(3)), ba);
+  EXPECT_EQ(output::encode_exr(film, testing::test_metadata(3)), ba);
   // A different frame number is a different file (metadata is really there).
-  EXPECT_NE(io::encode_exr(film, testing::test_metadata(4)), ba);
+  EXPECT_NE(output::encode_exr(film, testing::test_metadata(4)), ba);
 }
 
 TEST(Exr, MismatchedFilmIsAnInternalError) {
   render::Film film(4, 4);
   film.depth.pop_back();
   try {
-    io::encode_exr(film, testing::test_metadata());
+    output::encode_exr(film, testing::test_metadata());
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::Internal);

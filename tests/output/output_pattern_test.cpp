@@ -2,13 +2,13 @@
 #include <gtest/gtest.h>
 
 #include "base/error.h"
-#include "io/output_pattern.h"
+#include "output/output_pattern.h"
 
 namespace pathcast {
 namespace {
 
-using io::ImageFormat;
-using io::OutputPattern;
+using output::ImageFormat;
+using output::OutputPattern;
 
 void expect_usage_error(const std::string& pattern, const std::string& fragment) {
   try {

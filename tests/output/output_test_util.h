@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "io/frame_writer.h"
+#include "output/frame_writer.h"
 #include "render/film.h"
 
 namespace pathcast::testing {
@@ -85,8 +85,8 @@ inline render::Film flat_film(int w, int h, float r, float g, float b) {
   return f;
 }
 
-inline io::FrameMetadata test_metadata(int frame = 7) {
-  io::FrameMetadata m;
+inline output::FrameMetadata test_metadata(int frame = 7) {
+  output::FrameMetadata m;
   m.frame = frame;
   m.time = 0.25 + frame / 30.0;
   m.position = {1.5, 2.0, -3.25};

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "io/frame_writer.h"
+#include "output/frame_writer.h"
 #include "output_test_util.h"
 
 namespace pathcast {
@@ -25,38 +25,38 @@ std::vector<std::uint8_t> read_png(const std::filesystem::path& file, OIIO::Imag
 }
 
 TEST(Srgb, TransferFunctionClosedForm) {
-  EXPECT_EQ(io::linear_to_srgb(0.0), 0.0);
-  EXPECT_EQ(io::linear_to_srgb(1.0), 1.0);
-  EXPECT_NEAR(io::linear_to_srgb(0.5), 1.055 * std::pow(0.5, 1 / 2.4) - 0.055, 1e-15);
-  EXPECT_NEAR(io::linear_to_srgb(0.5), 0.735356983, 1e-8);
-  EXPECT_NEAR(io::linear_to_srgb(0.002), 12.92 * 0.002, 1e-15);  // linear toe
+  EXPECT_EQ(output::linear_to_srgb(0.0), 0.0);
+  EXPECT_EQ(output::linear_to_srgb(1.0), 1.0);
+  EXPECT_NEAR(output::linear_to_srgb(0.5), 1.055 * std::pow(0.5, 1 / 2.4) - 0.055, 1e-15);
+  EXPECT_NEAR(output::linear_to_srgb(0.5), 0.735356983, 1e-8);
+  EXPECT_NEAR(output::linear_to_srgb(0.002), 12.92 * 0.002, 1e-15);  // linear toe
   // The pieces meet at 0.0031308 (the standard's rounded constants leave a
   // 3e-8 step there, far below 1/255).
-  EXPECT_NEAR(io::linear_to_srgb(0.0031308), io::linear_to_srgb(0.0031308 + 1e-12), 1e-7);
-  EXPECT_EQ(io::linear_to_srgb(-1.0), 0.0);
-  EXPECT_EQ(io::linear_to_srgb(5.0), 1.0);
-  EXPECT_EQ(io::linear_to_srgb(std::nan("")), 0.0);
+  EXPECT_NEAR(output::linear_to_srgb(0.0031308), output::linear_to_srgb(0.0031308 + 1e-12), 1e-7);
+  EXPECT_EQ(output::linear_to_srgb(-1.0), 0.0);
+  EXPECT_EQ(output::linear_to_srgb(5.0), 1.0);
+  EXPECT_EQ(output::linear_to_srgb(std::nan("")), 0.0);
 }
 
 TEST(Srgb, TableAgreesWithTheFormula) {
   double worst = 0.0;
   for (int i = 0; i <= 200000; ++i) {
     const float v = static_cast<float>(i) / 200000.0f;
-    worst = std::max(worst, std::abs(io::linear_to_srgb_table(v) - io::linear_to_srgb(v)));
+    worst = std::max(worst, std::abs(output::linear_to_srgb_table(v) - output::linear_to_srgb(v)));
   }
   // Also right at the cell edges and the ends of the table's octaves.
   for (float v : {0.0031308f, 0.0031309f, 0.001953125f, 0.00390625f, 0.5f, 0.99999994f, 1.0f, 2.0f})
-    worst = std::max(worst, std::abs(io::linear_to_srgb_table(v) - io::linear_to_srgb(v)));
+    worst = std::max(worst, std::abs(output::linear_to_srgb_table(v) - output::linear_to_srgb(v)));
   EXPECT_LT(worst, 1e-7);
-  EXPECT_EQ(io::linear_to_srgb_table(std::nanf("")), 0.0);
-  EXPECT_EQ(io::linear_to_srgb_table(-0.5f), 0.0);
+  EXPECT_EQ(output::linear_to_srgb_table(std::nanf("")), 0.0);
+  EXPECT_EQ(output::linear_to_srgb_table(-0.5f), 0.0);
 }
 
 TEST(Png, EightBitRgbWithoutAlphaAndSrgbValues) {
   TempDir dir;
   const auto file = dir / "half.png";
-  io::write_frame(testing::flat_film(48, 32, 0.5f, 0.0f, 1.0f), testing::test_metadata(),
-                  {{file, io::ImageFormat::Png}});
+  output::write_frame(testing::flat_film(48, 32, 0.5f, 0.0f, 1.0f), testing::test_metadata(),
+                  {{file, output::ImageFormat::Png}});
   OIIO::ImageSpec spec;
   const std::vector<std::uint8_t> px = read_png(file, &spec);
   ASSERT_EQ(spec.nchannels, 3);  // opaque: no alpha even though A = 1 in the film
@@ -79,7 +79,7 @@ TEST(Png, EightBitRgbWithoutAlphaAndSrgbValues) {
   EXPECT_EQ(n187 + n188, 48 * 32);
   EXPECT_GT(n187, 48 * 32 / 4);  // really dithered, not rounded
   EXPECT_GT(n188, 48 * 32 / 4);
-  EXPECT_NEAR(sum / (48 * 32), 255.0 * io::linear_to_srgb(0.5), 0.06);
+  EXPECT_NEAR(sum / (48 * 32), 255.0 * output::linear_to_srgb(0.5), 0.06);
 }
 
 // PNG chunk types in file order.
@@ -99,7 +99,7 @@ std::vector<std::string> png_chunks(const std::vector<unsigned char>& b, int* bi
 }
 
 TEST(Png, FileIsEightBitRgbTaggedSrgbWithoutTimeStamp) {
-  const std::vector<unsigned char> bytes = io::encode_png(testing::make_film(20, 10));
+  const std::vector<unsigned char> bytes = output::encode_png(testing::make_film(20, 10));
   int depth = 0, colour = -1;
   const std::vector<std::string> chunks = png_chunks(bytes, &depth, &colour);
   EXPECT_EQ(depth, 8);
@@ -114,23 +114,23 @@ TEST(Png, SkyPixelsStayOpaqueRgb) {
   // colour is in RGB.
   render::Film film = testing::flat_film(4, 4, 0.2f, 0.4f, 0.8f);
   for (std::size_t i = 0; i < film.pixel_count(); ++i) film.rgba[4 * i + 3] = 0.0f;
-  const std::vector<std::uint8_t> rgb = io::to_srgb8(film.rgba.data(), 4, 4, 4);
+  const std::vector<std::uint8_t> rgb = output::to_srgb8(film.rgba.data(), 4, 4, 4);
   for (std::size_t i = 0; i < rgb.size(); i += 3) {
-    EXPECT_NEAR(rgb[i], 255.0 * io::linear_to_srgb(0.2), 1.0);
-    EXPECT_NEAR(rgb[i + 2], 255.0 * io::linear_to_srgb(0.8), 1.0);
+    EXPECT_NEAR(rgb[i], 255.0 * output::linear_to_srgb(0.2), 1.0);
+    EXPECT_NEAR(rgb[i + 2], 255.0 * output::linear_to_srgb(0.8), 1.0);
   }
 }
 
 TEST(Png, DitherIsAFixedFunctionOfThePixel) {
   const render::Film film = testing::make_film(40, 30);
-  const auto a = io::encode_png(film);
-  const auto b = io::encode_png(film);
+  const auto a = output::encode_png(film);
+  const auto b = output::encode_png(film);
   EXPECT_EQ(a, b);
   // The same pixel values give the same 8-bit values whatever else is in
   // the image (no running state across pixels).
-  const std::vector<std::uint8_t> whole = io::to_srgb8(film.rgba.data(), 40, 30, 4);
+  const std::vector<std::uint8_t> whole = output::to_srgb8(film.rgba.data(), 40, 30, 4);
   std::vector<float> one_px(film.rgba.begin() + 4 * film.index(0, 0), film.rgba.begin() + 4 * film.index(0, 0) + 4);
-  const std::vector<std::uint8_t> single = io::to_srgb8(one_px.data(), 1, 1, 4);
+  const std::vector<std::uint8_t> single = output::to_srgb8(one_px.data(), 1, 1, 4);
   EXPECT_EQ(single[0], whole[0]);
   EXPECT_EQ(single[1], whole[1]);
   EXPECT_EQ(single[2], whole[2]);
@@ -141,13 +141,13 @@ TEST(Png, CompressionLevelChangesSizeNotPixels) {
   TempDir dir;
   const auto fast = dir / "fast.png", best = dir / "best.png";
   {
-    const auto bytes = io::encode_png(film, 1);
+    const auto bytes = output::encode_png(film, 1);
     std::FILE* f = std::fopen(fast.c_str(), "wb");
     std::fwrite(bytes.data(), 1, bytes.size(), f);
     std::fclose(f);
   }
   {
-    const auto bytes = io::encode_png(film, 9);
+    const auto bytes = output::encode_png(film, 9);
     std::FILE* f = std::fopen(best.c_str(), "wb");
     std::fwrite(bytes.data(), 1, bytes.size(), f);
     std::fclose(f);

@@ -7,9 +7,9 @@
 #include <string>
 
 #include "base/error.h"
-#include "io/frame_writer.h"
-#include "io/output_pattern.h"
-#include "io/video.h"
+#include "output/frame_writer.h"
+#include "output/output_pattern.h"
+#include "output/video.h"
 #include "output_test_util.h"
 
 namespace pathcast {
@@ -39,10 +39,10 @@ std::string probe(const fs::path& video) {
 }
 
 std::vector<fs::path> write_frames(const fs::path& dir, int w, int h, int n, bool png) {
-  const io::OutputPattern pattern((dir / (png ? "f_####.png" : "f_####.exr")).string());
+  const output::OutputPattern pattern((dir / (png ? "f_####.png" : "f_####.exr")).string());
   std::vector<fs::path> files;
   for (int k = 0; k < n; ++k) {
-    io::write_frame(testing::make_film(w, h, 0.05f * k), testing::test_metadata(k), pattern.targets(k));
+    output::write_frame(testing::make_film(w, h, 0.05f * k), testing::test_metadata(k), pattern.targets(k));
     files.push_back(pattern.video_source(k));
   }
   return files;
@@ -59,7 +59,7 @@ class Video : public ::testing::Test {
 TEST_F(Video, TenPngFramesBecomeH264Yuv420p) {
   const auto frames = write_frames(dir_.path(), 32, 24, 10, true);
   const fs::path video = dir_ / "out/movie.mp4";
-  io::encode_video(frames, video, {.fps = 24.0});
+  output::encode_video(frames, video, {.fps = 24.0});
   const std::string p = probe(video);
   EXPECT_NE(p.find("codec_name=h264"), std::string::npos) << p;
   EXPECT_NE(p.find("pix_fmt=yuv420p"), std::string::npos) << p;
@@ -73,7 +73,7 @@ TEST_F(Video, TenPngFramesBecomeH264Yuv420p) {
 TEST_F(Video, OddSizesArePaddedToEven) {
   const auto frames = write_frames(dir_.path(), 33, 17, 3, true);
   const fs::path video = dir_ / "odd.mp4";
-  io::encode_video(frames, video, {.fps = 30.0});
+  output::encode_video(frames, video, {.fps = 30.0});
   const std::string p = probe(video);
   EXPECT_NE(p.find("width=34"), std::string::npos) << p;
   EXPECT_NE(p.find("height=18"), std::string::npos) << p;
@@ -84,7 +84,7 @@ TEST_F(Video, ExrOnlyFramesAreEncodedFromTheirBeauty) {
   const auto frames = write_frames(dir_.path(), 16, 16, 4, false);
   ASSERT_EQ(frames[0].extension(), ".exr");
   const fs::path video = dir_ / "exr.mkv";
-  io::encode_video(frames, video, {.fps = 12.5});
+  output::encode_video(frames, video, {.fps = 12.5});
   const std::string p = probe(video);
   EXPECT_NE(p.find("codec_name=h264"), std::string::npos) << p;
   EXPECT_NE(p.find("nb_read_frames=4"), std::string::npos) << p;
@@ -96,7 +96,7 @@ TEST_F(Video, FfmpegMissingFromPathIsAClearError) {
   fs::create_directories(dir_ / "emptybin");
   ::setenv("PATH", (dir_ / "emptybin").c_str(), 1);
   try {
-    io::encode_video(frames, dir_ / "v.mp4");
+    output::encode_video(frames, dir_ / "v.mp4");
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::CantCreate);
@@ -111,7 +111,7 @@ TEST_F(Video, FfmpegFailingReportsItsStderr) {
   const auto frames = write_frames(dir_.path(), 8, 8, 2, true);
   // No muxer for this extension: ffmpeg exits non-zero and says why.
   try {
-    io::encode_video(frames, dir_ / "v.notavideoformat");
+    output::encode_video(frames, dir_ / "v.notavideoformat");
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::CantCreate);
@@ -129,7 +129,7 @@ TEST_F(Video, MissingFrameIs66AndMismatchedSizeIs73) {
   auto frames = write_frames(dir_.path(), 8, 8, 2, true);
   frames.push_back(dir_ / "missing_frame.png");
   try {
-    io::encode_video(frames, dir_ / "v.mp4");
+    output::encode_video(frames, dir_ / "v.mp4");
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::NoInput);
@@ -140,7 +140,7 @@ TEST_F(Video, MissingFrameIs66AndMismatchedSizeIs73) {
   auto bigger = write_frames(other.path(), 10, 8, 1, true);
   frames.back() = bigger[0];
   try {
-    io::encode_video(frames, dir_ / "v.mp4");
+    output::encode_video(frames, dir_ / "v.mp4");
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::CantCreate);
@@ -150,7 +150,7 @@ TEST_F(Video, MissingFrameIs66AndMismatchedSizeIs73) {
 }
 
 TEST(VideoArguments, H264Yuv420pCrf18NoShell) {
-  const auto args = io::ffmpeg_arguments({}, 33, 17, "out/v.mp4");
+  const auto args = output::ffmpeg_arguments({}, 33, 17, "out/v.mp4");
   const auto has = [&](const std::string& a, const std::string& b) {
     for (std::size_t i = 0; i + 1 < args.size(); ++i)
       if (args[i] == a && args[i + 1] == b) return true;

@@ -7,8 +7,8 @@
 #include <set>
 
 #include "base/error.h"
-#include "io/output_pattern.h"
-#include "io/write_queue.h"
+#include "output/output_pattern.h"
+#include "output/write_queue.h"
 #include "output_test_util.h"
 
 namespace pathcast {
@@ -16,8 +16,8 @@ namespace {
 
 using testing::TempDir;
 
-io::FrameJob job_for(int k, const io::OutputPattern& pattern) {
-  io::FrameJob job;
+output::FrameJob job_for(int k, const output::OutputPattern& pattern) {
+  output::FrameJob job;
   job.film = testing::make_film(24, 16, 0.01f * k);
   job.metadata = testing::test_metadata(k);
   job.targets = pattern.targets(k);
@@ -27,18 +27,18 @@ io::FrameJob job_for(int k, const io::OutputPattern& pattern) {
 
 TEST(WriteQueue, SameBytesAsDirectWritesForAnyWriterCount) {
   TempDir dir;
-  const io::OutputPattern direct((dir / "direct/f_####.exr").string(), /*also_png=*/true);
+  const output::OutputPattern direct((dir / "direct/f_####.exr").string(), /*also_png=*/true);
   for (int k = 0; k < 6; ++k) {
-    io::FrameJob job = job_for(k, direct);
-    io::write_frame(job.film, job.metadata, job.targets);
+    output::FrameJob job = job_for(k, direct);
+    output::write_frame(job.film, job.metadata, job.targets);
   }
   for (int writers : {1, 2, 3}) {
-    const io::OutputPattern queued((dir / ("q" + std::to_string(writers)) / "f_####.exr").string(), true);
+    const output::OutputPattern queued((dir / ("q" + std::to_string(writers)) / "f_####.exr").string(), true);
     std::mutex m;
     std::set<int> seen;
     std::vector<double> render_times;
     {
-      io::WriteQueue queue(/*capacity=*/2, writers, [&](const io::FrameWritten& w) {
+      output::WriteQueue queue(/*capacity=*/2, writers, [&](const output::FrameWritten& w) {
         std::lock_guard lock(m);
         seen.insert(w.frame);
         render_times.push_back(w.render_seconds);
@@ -52,7 +52,7 @@ TEST(WriteQueue, SameBytesAsDirectWritesForAnyWriterCount) {
     std::sort(render_times.begin(), render_times.end());
     EXPECT_EQ(render_times, (std::vector<double>{0.5, 1.5, 2.5, 3.5, 4.5, 5.5}));
     for (int k = 0; k < 6; ++k) {
-      for (io::ImageFormat f : {io::ImageFormat::Exr, io::ImageFormat::Png}) {
+      for (output::ImageFormat f : {output::ImageFormat::Exr, output::ImageFormat::Png}) {
         const auto want = testing::read_bytes(direct.path(k, f));
         ASSERT_FALSE(want.empty());
         EXPECT_EQ(testing::read_bytes(queued.path(k, f)), want) << "writers " << writers << " frame " << k;
@@ -64,8 +64,8 @@ TEST(WriteQueue, SameBytesAsDirectWritesForAnyWriterCount) {
 TEST(WriteQueue, WriterErrorReachesTheProducer) {
   TempDir dir;
   std::ofstream(dir / "blocker") << "a file where a directory should be";
-  const io::OutputPattern bad((dir / "blocker/sub/f_####.exr").string());
-  io::WriteQueue queue(2, 1);
+  const output::OutputPattern bad((dir / "blocker/sub/f_####.exr").string());
+  output::WriteQueue queue(2, 1);
   bool thrown = false;
   try {
     // The first frame fails in the writer; a later push (or finish) rethrows.
@@ -85,7 +85,7 @@ TEST(WriteQueue, WriterErrorReachesTheProducer) {
 
 TEST(WriteQueue, EmptyTargetsWriteNothingButReport) {
   int reports = 0;
-  io::WriteQueue queue(3, 1, [&](const io::FrameWritten&) { ++reports; });
+  output::WriteQueue queue(3, 1, [&](const output::FrameWritten&) { ++reports; });
   queue.push(testing::make_film(4, 4), testing::test_metadata(), {}, 0.1);
   queue.finish();
   EXPECT_EQ(reports, 1);

@@ -10,13 +10,13 @@
 #include <random>
 
 #include "base/error.h"
-#include "io/atomic_file.h"
-#include "io/compose_frame.h"
-#include "io/plot_output.h"
-#include "io/plot_raster.h"
+#include "output/atomic_file.h"
+#include "plot/compose_frame.h"
+#include "plot/plot_output.h"
+#include "plot/plot_raster.h"
 #include "plots_test_support.h"
 
-namespace pathcast::io {
+namespace pathcast::plot {
 namespace {
 
 using namespace testing;
@@ -289,7 +289,7 @@ TEST(Compose, SampleFrame) {
   const OIIO::ImageBuf* panels[] = {&a, &b, &d};
   const auto dir = test_output_dir("compose");
   const OIIO::ImageBuf frame = c.compose(panels, 2.1);
-  write_file_atomically(dir / "compare_frame.png", encode_png(frame));
+  output::write_file_atomically(dir / "compare_frame.png", encode_png(frame));
   OIIO::ImageBuf back((dir / "compare_frame.png").string());
   ASSERT_TRUE(back.read());
   EXPECT_EQ(back.spec().width, 960);
@@ -297,4 +297,4 @@ TEST(Compose, SampleFrame) {
 }
 
 }  // namespace
-}  // namespace pathcast::io
+}  // namespace pathcast::plot

@@ -5,14 +5,14 @@
 #include <gtest/gtest.h>
 
 #include "base/error.h"
-#include "io/atomic_file.h"
-#include "io/plot_output.h"
-#include "io/plot_raster.h"
-#include "io/plot_svg.h"
+#include "output/atomic_file.h"
+#include "plot/plot_output.h"
+#include "plot/plot_raster.h"
+#include "plot/plot_svg.h"
 #include "plots_test_support.h"
 #include "xml_check.h"
 
-namespace pathcast::io {
+namespace pathcast::plot {
 namespace {
 
 using namespace testing;
@@ -58,7 +58,7 @@ TEST(PlotFiles, StemMayContainDotsAndMissingFoldersAreCreated) {
 TEST(PlotFiles, UnwritableTargetIsACantCreateErrorNamingTheFile) {
   const auto dir = test_output_dir("unwritable");
   // A regular file where a folder should be: the folder cannot be created.
-  write_file_atomically(dir / "blocker", std::vector<unsigned char>{'x'});
+  output::write_file_atomically(dir / "blocker", std::vector<unsigned char>{'x'});
   const Paths p;
   const auto named = p.named();
   try {
@@ -85,4 +85,4 @@ TEST(PlotFiles, WrittenBytesAreExactlyTheEncodedPlot) {
 }
 
 }  // namespace
-}  // namespace pathcast::io
+}  // namespace pathcast::plot

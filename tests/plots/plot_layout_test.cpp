@@ -1,17 +1,17 @@
 // Layout: nothing clipped, equal aspect for the top view, ranges that hold
 // the data, and key labels that never overlap.
-#include "io/plot_layout.h"
+#include "plot/plot_layout.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "io/compose_strip.h"
-#include "io/plot_motion.h"
-#include "io/plot_output.h"
+#include "plot/compose_strip.h"
+#include "plot/plot_motion.h"
+#include "plot/plot_output.h"
 #include "plots_test_support.h"
 
-namespace pathcast::io {
+namespace pathcast::plot {
 namespace {
 
 using namespace testing;
@@ -133,4 +133,4 @@ TEST(PlotLayout, AFlatCurveStillGetsAnAxis) {
 }
 
 }  // namespace
-}  // namespace pathcast::io
+}  // namespace pathcast::plot

@@ -1,6 +1,6 @@
 // The data behind the motion plots: dense samples with both one-sided
 // limits at every key, so slerp's jumps are steps and squad's curve is not.
-#include "io/plot_motion.h"
+#include "plot/plot_motion.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 #include "plots_test_support.h"
 
-namespace pathcast::io {
+namespace pathcast::plot {
 namespace {
 
 using namespace testing;
@@ -162,4 +162,4 @@ TEST(TopdownPlot, DifferentPositionCurvesAreDrawnPerPath) {
 }
 
 }  // namespace
-}  // namespace pathcast::io
+}  // namespace pathcast::plot

@@ -1,6 +1,6 @@
 // The raster side: exact anti-aliased coverage on the canvas, the PNG of a
 // plot at the style's size with every series colour, and text in it.
-#include "io/plot_raster.h"
+#include "plot/plot_raster.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <gtest/gtest.h>
@@ -8,12 +8,12 @@
 #include <cmath>
 #include <numbers>
 
-#include "io/plot_canvas.h"
-#include "io/plot_motion.h"
-#include "io/plot_output.h"
+#include "plot/plot_canvas.h"
+#include "plot/plot_motion.h"
+#include "plot/plot_output.h"
 #include "plots_test_support.h"
 
-namespace pathcast::io {
+namespace pathcast::plot {
 namespace {
 
 using namespace testing;
@@ -172,4 +172,4 @@ TEST(PlotPng, EncodesInMemoryAsAValidPng) {
 }
 
 }  // namespace
-}  // namespace pathcast::io
+}  // namespace pathcast::plot

@@ -1,17 +1,17 @@
 // The SVG writer: well-formed XML, one polyline per series named in the
 // legend, escaped text, and coordinates from the shared layout.
-#include "io/plot_svg.h"
+#include "plot/plot_svg.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <sstream>
 
-#include "io/plot_motion.h"
+#include "plot/plot_motion.h"
 #include "plots_test_support.h"
 #include "xml_check.h"
 
-namespace pathcast::io {
+namespace pathcast::plot {
 namespace {
 
 using namespace testing;
@@ -120,4 +120,4 @@ TEST(PlotSvg, NamesAreEscaped) {
 }
 
 }  // namespace
-}  // namespace pathcast::io
+}  // namespace pathcast::plot

@@ -1,11 +1,11 @@
 // Nice tick steps (1-2-5 series) and their labels.
-#include "io/plot_ticks.h"
+#include "plot/plot_ticks.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-namespace pathcast::io {
+namespace pathcast::plot {
 namespace {
 
 TEST(PlotTicks, StepIsTheSmallest125ValueThatFits) {
@@ -61,4 +61,4 @@ TEST(PlotTicks, LabelsHaveTheDecimalsTheStepNeeds) {
 }
 
 }  // namespace
-}  // namespace pathcast::io
+}  // namespace pathcast::plot

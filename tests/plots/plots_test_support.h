@@ -16,7 +16,7 @@
 #include "path/camera_path.h"
 #include "path/keyframes.h"
 
-namespace pathcast::io::testing {
+namespace pathcast::plot::testing {
 
 // The look_at orientation of SPEC §3: basis columns (r, u, −f).
 inline glm::dquat look_at(glm::dvec3 eye, glm::dvec3 target, glm::dvec3 up = {0, 1, 0}) {
@@ -67,4 +67,4 @@ inline std::array<int, 3> rgb8_at(const OIIO::ImageBuf& img, int x, int y) {
           static_cast<int>(std::lround(v[2] * 255))};
 }
 
-}  // namespace pathcast::io::testing
+}  // namespace pathcast::plot::testing

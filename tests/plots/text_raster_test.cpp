@@ -1,6 +1,6 @@
 // Text masks from the font file, the ASCII fallback for OIIO 2.4's UTF-8
 // decoding, and the errors of a missing font.
-#include "io/text_raster.h"
+#include "plot/text_raster.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "base/error.h"
 
-namespace pathcast::io {
+namespace pathcast::plot {
 namespace {
 
 TEST(TextRaster, AsciiFallbackSpellsSymbolsOut) {
@@ -75,4 +75,4 @@ TEST(TextRaster, MissingOrBadFontIsANoInputErrorNamingThePath) {
 }
 
 }  // namespace
-}  // namespace pathcast::io
+}  // namespace pathcast::plot

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-namespace pathcast::io::testing {
+namespace pathcast::plot::testing {
 
 struct XmlElement {
   std::string name;
@@ -179,4 +179,4 @@ class XmlParser {
 
 inline XmlDocument parse_xml(std::string_view text) { return XmlParser(text).parse(); }
 
-}  // namespace pathcast::io::testing
+}  // namespace pathcast::plot::testing

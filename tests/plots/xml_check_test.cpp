@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-namespace pathcast::io::testing {
+namespace pathcast::plot::testing {
 namespace {
 
 TEST(XmlCheck, AcceptsWellFormedDocuments) {
@@ -43,4 +43,4 @@ TEST(XmlCheck, RejectsMalformedDocuments) {
 }
 
 }  // namespace
-}  // namespace pathcast::io::testing
+}  // namespace pathcast::plot::testing

@@ -1,0 +1,67 @@
+// Frame output (SPEC §7): a Film is encoded in memory as EXR (all AOVs plus
+// camera metadata) and/or PNG (8-bit sRGB preview), then written atomically.
+// The encoding is a pure function of the Film and the metadata: no time
+// stamps, host names or paths, so the same frame is the same bytes anywhere.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "output/output_pattern.h"
+#include "path/camera_path.h"
+#include "render/film.h"
+
+namespace pathcast::output {
+
+// What an EXR records about the frame (SPEC §7 metadata).
+struct FrameMetadata {
+  int frame = 0;                               // k of SPEC §2
+  double time = 0.0;                           // t_k, seconds
+  glm::dvec3 position{0.0};                    // camera position, world
+  glm::dquat orientation{1.0, 0.0, 0.0, 0.0};  // camera -> world, (w, x, y, z)
+  double fov_deg = 50.0;                       // vertical field of view
+  std::string orientation_method;              // e.g. "squad"
+  std::string position_method;                 // e.g. "bezier"
+  std::string version;                         // pathcast version
+};
+
+// The metadata of frame `frame` shown at `pose`.
+FrameMetadata make_frame_metadata(int frame, const path::Pose& pose, std::string orientation_method,
+                                  std::string position_method, std::string version);
+
+// The inverse of the camera-to-world transform [R(q) | p]: R^T (x - p).
+// Camera space is SPEC §2's (looks down -Z, +Y up), so Z = -z_camera.
+glm::dmat4 world_to_camera(const glm::dvec3& position, const glm::dquat& orientation);
+
+// The sRGB transfer function (IEC 61966-2-1) on [0, 1]; clamps outside.
+double linear_to_srgb(double linear);
+// The same from a table (pow costs most of a 720p PNG otherwise); agrees
+// with linear_to_srgb to ~1e-7, far below the 1/255 quantisation step.
+double linear_to_srgb_table(float linear);
+
+// 8-bit sRGB RGB of the first three channels of each pixel of a linear
+// image with `channels` floats per pixel: transfer function, then dithered
+// quantisation whose noise is a fixed hash of (x, y, channel) — deterministic
+// for any thread or frame order, unbiased on average. NaN maps to 0.
+std::vector<std::uint8_t> to_srgb8(const float* pixels, int width, int height, int channels);
+
+// zlib level for PNG: level 1 is several times faster than the default 6
+// on dithered 720p frames for a file about 10 % larger.
+inline constexpr int kPngCompressionLevel = 1;
+
+// EXR: half R G B A, float Z, N.X N.Y N.Z, albedo.R albedo.G albedo.B, ZIP
+// compression, the metadata of SPEC §7. Throws Error 70 if OIIO fails.
+std::vector<unsigned char> encode_exr(const render::Film& film, const FrameMetadata& meta);
+// PNG: 8-bit sRGB RGB, opaque (the sky colour is already in RGB where A = 0).
+std::vector<unsigned char> encode_png(const render::Film& film, int compression_level = kPngCompressionLevel);
+std::vector<unsigned char> encode_frame(const render::Film& film, const FrameMetadata& meta, ImageFormat format);
+
+// Encodes and atomically writes each target (atomic_file.h). Throws Error 73
+// naming the file when it cannot be written.
+void write_frame(const render::Film& film, const FrameMetadata& meta, const std::vector<OutputTarget>& targets);
+
+}  // namespace pathcast::output

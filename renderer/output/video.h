@@ -1,0 +1,36 @@
+// Video (SPEC §7): frames encoded with ffmpeg as a child process — H.264
+// (libx264), yuv420p, CRF 18 — written to a temporary name and renamed.
+//
+// Input: the frame files in order, PNG or EXR (an EXR-only run needs no
+// extra PNGs: its beauty goes through the same sRGB transfer and dither as
+// PNG output). The frames are decoded here and piped to ffmpeg as raw RGB,
+// so sparse frame lists, odd names and mixed formats all work and no shell
+// or file-name pattern is involved. Odd sizes are padded by one black
+// row/column to even dimensions (no resampling).
+//
+// Errors: ffmpeg missing or failing, or the video not writable, is exit 73
+// (the output cannot be created — an environment problem, not a bug); the
+// message carries ffmpeg's last stderr lines. A frame file that is missing
+// or unreadable is exit 66.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace pathcast::output {
+
+struct VideoSettings {
+  double fps = 30.0;
+  int crf = 18;
+  std::string ffmpeg = "ffmpeg";  // looked up in PATH unless it contains '/'
+};
+
+void encode_video(const std::vector<std::filesystem::path>& frames, const std::filesystem::path& output,
+                  const VideoSettings& settings = {});
+
+// The ffmpeg command line used for a W x H input (argv[0] included).
+std::vector<std::string> ffmpeg_arguments(const VideoSettings& settings, int width, int height,
+                                          const std::filesystem::path& output);
+
+}  // namespace pathcast::output

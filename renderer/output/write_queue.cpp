@@ -1,0 +1,85 @@
+#include "output/write_queue.h"
+
+#include <chrono>
+
+#include "base/error.h"
+
+namespace pathcast::output {
+
+WriteQueue::WriteQueue(std::size_t capacity, int writers, Callback on_written)
+    : capacity_(capacity < 1 ? 1 : capacity), on_written_(std::move(on_written)) {
+  const int n = writers < 1 ? 1 : writers;
+  writers_.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) writers_.emplace_back([this] { writer_loop(); });
+}
+
+WriteQueue::~WriteQueue() {
+  try {
+    finish();
+  } catch (...) {
+    // The owner stopped before finish() (e.g. it is unwinding from its own
+    // error); that error is the one to report.
+  }
+}
+
+void WriteQueue::rethrow_if_failed() {
+  if (error_) std::rethrow_exception(error_);
+}
+
+void WriteQueue::push(FrameJob job) {
+  std::unique_lock lock(mutex_);
+  not_full_.wait(lock, [this] { return pending_.size() < capacity_ || error_; });
+  rethrow_if_failed();
+  if (closing_) throw Error(ExitCode::Internal, "WriteQueue::push after finish()");
+  pending_.push_back(std::move(job));
+  not_empty_.notify_one();
+}
+
+void WriteQueue::finish() {
+  {
+    std::lock_guard lock(mutex_);
+    closing_ = true;
+  }
+  not_empty_.notify_all();
+  for (std::thread& t : writers_)
+    if (t.joinable()) t.join();
+  std::lock_guard lock(mutex_);
+  rethrow_if_failed();
+}
+
+std::size_t WriteQueue::written() const {
+  std::lock_guard lock(mutex_);
+  return written_;
+}
+
+void WriteQueue::writer_loop() {
+  using Clock = std::chrono::steady_clock;
+  for (;;) {
+    FrameJob job;
+    {
+      std::unique_lock lock(mutex_);
+      not_empty_.wait(lock, [this] { return !pending_.empty() || closing_; });
+      if (pending_.empty()) return;  // closing and drained
+      job = std::move(pending_.front());
+      pending_.pop_front();
+    }
+    not_full_.notify_one();
+    try {
+      const auto start = Clock::now();
+      write_frame(job.film, job.metadata, job.targets);
+      const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      if (on_written_) on_written_({job.metadata.frame, job.render_seconds, seconds});
+      std::lock_guard lock(mutex_);
+      ++written_;
+    } catch (...) {
+      std::lock_guard lock(mutex_);
+      if (!error_) error_ = std::current_exception();
+      pending_.clear();  // stop: the run is failing, write nothing more
+      closing_ = true;
+      not_full_.notify_all();
+      not_empty_.notify_all();
+    }
+  }
+}
+
+}  // namespace pathcast::output

@@ -1,0 +1,73 @@
+// WriteQueue: encoding and writing overlap the rendering of the next frames.
+// A bounded queue (memory stays at capacity + writers + 1 films) feeds one or
+// more writer threads. Every frame is encoded by the pure functions of
+// frame_writer.h and written atomically, so the files do not depend on queue
+// timing or on which thread wrote them; only completion order may vary.
+#pragma once
+
+#include <condition_variable>
+#include <cstddef>
+#include <deque>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "output/frame_writer.h"
+
+namespace pathcast::output {
+
+struct FrameJob {
+  render::Film film;
+  FrameMetadata metadata;
+  std::vector<OutputTarget> targets;  // may be empty: nothing written (e.g. --no-output)
+  double render_seconds = 0.0;        // passed through to the callback (progress)
+};
+
+struct FrameWritten {
+  int frame = 0;
+  double render_seconds = 0.0;
+  double write_seconds = 0.0;  // encoding + atomic writing of all targets
+};
+
+class WriteQueue {
+ public:
+  using Callback = std::function<void(const FrameWritten&)>;
+
+  // `on_written` runs on a writer thread after each frame's files are
+  // complete; it must be thread-safe when writers > 1.
+  explicit WriteQueue(std::size_t capacity = 3, int writers = 2, Callback on_written = {});
+  ~WriteQueue();  // finishes; errors not yet reported are dropped
+  WriteQueue(const WriteQueue&) = delete;
+  WriteQueue& operator=(const WriteQueue&) = delete;
+
+  // Hands a frame over; blocks while the queue is full. Rethrows the first
+  // error of a writer (then nothing more is written).
+  void push(FrameJob job);
+  void push(render::Film&& film, FrameMetadata metadata, std::vector<OutputTarget> targets,
+            double render_seconds = 0.0) {
+    push(FrameJob{std::move(film), std::move(metadata), std::move(targets), render_seconds});
+  }
+  // Waits for every frame pushed to be written, stops the writers and
+  // rethrows the first writer error, if any. Idempotent.
+  void finish();
+
+  std::size_t written() const;
+
+ private:
+  void writer_loop();
+  void rethrow_if_failed();  // with mutex_ held
+
+  const std::size_t capacity_;
+  Callback on_written_;
+  mutable std::mutex mutex_;
+  std::condition_variable not_full_, not_empty_;
+  std::deque<FrameJob> pending_;
+  std::vector<std::thread> writers_;
+  std::exception_ptr error_;
+  std::size_t written_ = 0;
+  bool closing_ = false;
+};
+
+}  // namespace pathcast::output

@@ -1,0 +1,4 @@
+# plot: pictures that explain motion — top-down and angular-speed plots
+# (PNG/SVG), the Slerp-vs-Squad composed frames and strips, text rasterising.
+pathcast_module(pathcast_plot DEPS pathcast_base pathcast_path pathcast_output
+  OpenImageIO::OpenImageIO fmt::fmt)
