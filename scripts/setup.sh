@@ -12,6 +12,7 @@ packages=(
   libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg fonts-dejavu-core glmark2-data
+  slurm-wlm slurmctld slurmd slurm-client munge
 )
 
 missing=()

@@ -1,0 +1,143 @@
+#!/usr/bin/env bash
+# ctest farm.slurm (label `farm`; SPEC §9): renders through a real Slurm.
+#
+# Starts a single-node Slurm cluster on this machine (slurm_cluster.sh),
+# submits a render with the repo's kit (farm/slurm/submit.sh: an array of 4
+# tasks, then the encode step depending on it), waits for both with a bounded
+# timeout, and checks that
+#   - every task succeeded and rendered its own shard: the shards' sizes add
+#     up to the frame count (a task rendering everything would not);
+#   - the encode step started only after every task had ended;
+#   - the frame files are byte-identical to a local single-process run, with
+#     no stray temporaries;
+#   - the video exists and holds every frame.
+# Every daemon it started is stopped, by PID, whatever happens (trap EXIT).
+#
+# Exit 77 (ctest SKIP_RETURN_CODE) when Slurm or munge are not installed or
+# we are not root (slurmd must be, to start jobs) — unless
+# PATHCAST_REQUIRE_FARM=1, as in CI, which turns the skip into a failure.
+# PATHCAST_KEEP_FARM=1 keeps the cluster's directory for inspection.
+set -euo pipefail
+export PATH=$PATH:/usr/sbin:/sbin
+
+source_dir=${PATHCAST_SOURCE_DIR:?PATHCAST_SOURCE_DIR must name the source tree}
+exe=${PATHCAST_EXE:?PATHCAST_EXE must name the pathcast binary}
+started=$SECONDS
+
+not_here() {
+  if [ "${PATHCAST_REQUIRE_FARM:-0}" = 1 ]; then
+    echo "FAIL: $* (PATHCAST_REQUIRE_FARM=1: the farm test may not be skipped)" >&2
+    exit 1
+  fi
+  echo "SKIP: $* (the farm test needs Debian's slurm-wlm and munge: bash scripts/setup.sh)" >&2
+  exit 77
+}
+missing=()
+for tool in munged munge unmunge slurmctld slurmd sbatch squeue scontrol scancel sinfo ffprobe; do
+  command -v "$tool" >/dev/null || missing+=("$tool")
+done
+[ ${#missing[@]} -eq 0 ] || not_here "missing ${missing[*]}"
+[ "$(id -u)" -eq 0 ] || not_here "not root"
+
+fail() {
+  echo "FAIL: $*" >&2
+  exit 1
+}
+
+cluster_dir=$(mktemp -d "${TMPDIR:-/tmp}/pathcast-farm.XXXXXX")
+# shellcheck source-path=SCRIPTDIR source=slurm_cluster.sh
+source "$source_dir/tests/farm/slurm_cluster.sh"
+
+on_exit() {
+  local rc=$?
+  set +e
+  if [ "$rc" -ne 0 ]; then
+    local f
+    for f in "$cluster_dir"/log/*.out "$cluster_dir"/log/*.log "$cluster_dir"/farm/logs/*; do
+      [ -s "$f" ] || continue
+      echo "---- $f (last 30 lines)" >&2
+      tail -n 30 "$f" >&2
+    done
+  fi
+  cluster_stop
+  if [ "${PATHCAST_KEEP_FARM:-0}" = 1 ]; then
+    echo "farm: kept $cluster_dir" >&2
+  else
+    rm -rf "$cluster_dir"
+  fi
+  echo "farm: $((SECONDS - started)) s in all" >&2
+  exit "$rc"
+}
+trap on_exit EXIT
+trap 'exit 143' TERM
+trap 'exit 130' INT
+trap 'exit 129' HUP
+
+cluster_start
+
+# The job: tiny frames, EXR with AOVs plus PNG, 10 frames.
+scene=$source_dir/scenes/primitives.yaml
+path=$source_dir/tests/farm/data/short_orbit.yaml
+options=(--width 48 --height 27 --spp 2 --png)
+frame_count=10
+
+# The reference: one local process, every frame.
+"$exe" render "$scene" "$path" -o "$cluster_dir/ref/frame_####.exr" "${options[@]}" --threads 1 --quiet
+
+# The farm run, through the kit.
+cd "$cluster_dir"
+mkdir -p farm
+read -r array_id encode_id < <(PATHCAST=$exe PATHCAST_LOG_DIR=$cluster_dir/farm/logs \
+  bash "$source_dir/farm/slurm/submit.sh" --tasks 4 render "$scene" "$path" \
+  -o "$cluster_dir/farm/out/frame_####.exr" "${options[@]}" --video "$cluster_dir/farm/video.mp4")
+[ -n "${encode_id:-}" ] || fail "submit.sh did not print two job ids"
+
+# Wait until neither job is pending or running (or 300 s pass).
+wait_until 300 test -z "$(squeue -h -j "$array_id,$encode_id" -o %i 2>/dev/null)" ||
+  fail "jobs $array_id/$encode_id still queued after 300 s: $(squeue -j "$array_id,$encode_id")"
+
+# Field NAME of a one-line `scontrol -o show job` record.
+field() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" <<<"$2"; }
+succeeded() { [ "$(field JobState "$1")" = COMPLETED ] && [ "$(field ExitCode "$1")" = 0:0 ]; }
+
+mapfile -t tasks < <(scontrol -o show job "$array_id")
+[ ${#tasks[@]} -eq 4 ] || fail "expected 4 array tasks, scontrol shows ${#tasks[@]}"
+encode=$(scontrol -o show job "$encode_id")
+latest_end=""
+for t in "${tasks[@]}"; do
+  id=$(field ArrayTaskId "$t")
+  succeeded "$t" || fail "task $id: $(field JobState "$t"), exit $(field ExitCode "$t")"
+  end=$(field EndTime "$t")
+  [[ $end > $latest_end ]] && latest_end=$end
+done
+succeeded "$encode" || fail "encode job: $(field JobState "$encode"), exit $(field ExitCode "$encode")"
+# ISO times compare as strings; equal seconds are allowed.
+encode_start=$(field StartTime "$encode")
+[[ $encode_start < $latest_end ]] && fail "encode started at $encode_start, before the last task ended ($latest_end)"
+
+# Each task rendered its shard: its last progress line "frame k/n" gives the
+# shard's size n (SPEC §8); sizes are balanced and add up to every frame.
+total=0
+for ((i = 0; i < 4; i++)); do
+  log=$cluster_dir/farm/logs/render_${array_id}_$i.out
+  n=$(sed -n 's|^frame [0-9]*/\([0-9]*\) .*|\1|p' "$log" | tail -n 1)
+  [ -n "$n" ] || fail "task $i rendered no frame (log $log)"
+  ((n >= 2 && n <= 3)) || fail "task $i rendered $n frames, expected 2 or 3 of $frame_count"
+  total=$((total + n))
+done
+[ "$total" -eq "$frame_count" ] || fail "the tasks rendered $total frames in all, expected $frame_count"
+
+# Bit for bit the local run, and nothing else in the directory.
+expected=$(cd ref && ls)
+[ "$(wc -l <<<"$expected")" -eq $((2 * frame_count)) ] || fail "the reference run wrote: $expected"
+[ "$(cd farm/out && ls)" = "$expected" ] || fail "farm files differ from the reference's: $(cd farm/out && ls)"
+for f in $expected; do
+  cmp "ref/$f" "farm/out/$f" || fail "farm/out/$f differs from the local run's"
+done
+
+frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames \
+  -of csv=p=0 farm/video.mp4) || fail "no readable video"
+[ "$frames" = "$frame_count" ] || fail "the video holds $frames frames, expected $frame_count"
+
+echo "farm: OK: $frame_count frames on 4 Slurm array tasks equal the local run; video of $frames frames;" \
+  "encode after the array (jobs $array_id, $encode_id)" >&2
