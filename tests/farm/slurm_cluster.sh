@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # A throwaway single-node Slurm cluster for the farm test, sourced by
 # slurm_test.sh. Everything lives in $cluster_dir: munge key and socket,
 # slurm.conf, state, spool and logs. Nothing is written to /etc, /run or
@@ -66,6 +67,12 @@ wait_until() {
 }
 
 munge_works() { munge -n -S "$cluster_dir/munge/socket" | unmunge -S "$cluster_dir/munge/socket"; }
+# True when none of the jobs "$@" (default: any job) is pending or running.
+queue_empty() {
+  local jobs=()
+  [ $# -eq 0 ] || jobs=(-j "$(IFS=,; echo "$*")")
+  [ -z "$(squeue -h -o %i "${jobs[@]}" 2>/dev/null)" ]
+}
 node_idle() { [ "$(sinfo -h -n "$cluster_node" -o %T)" = idle ]; }
 
 # Writes slurm.conf and starts munged, slurmctld and slurmd in the
@@ -172,7 +179,7 @@ cluster_stop() {
     if [ -n "$ids" ]; then
       # shellcheck disable=SC2086 # one id per word
       scancel $ids 2>/dev/null || true
-      wait_until 15 test -z "$(squeue -h -o %A 2>/dev/null)" || true
+      wait_until 15 queue_empty || true
     fi
   fi
   for ((i = ${#cluster_pids[@]} - 1; i >= 0; i--)); do
@@ -185,5 +192,5 @@ cluster_stop() {
     while read -r pid; do
       echo "farm: killing straggler $pid: $(tr '\0' ' ' <"/proc/$pid/cmdline" 2>/dev/null)" >&2
       kill -KILL "$pid" 2>/dev/null || true
-    done
+    done || true
 }

@@ -93,7 +93,7 @@ read -r array_id encode_id < <(PATHCAST=$exe PATHCAST_LOG_DIR=$cluster_dir/farm/
 [ -n "${encode_id:-}" ] || fail "submit.sh did not print two job ids"
 
 # Wait until neither job is pending or running (or 300 s pass).
-wait_until 300 test -z "$(squeue -h -j "$array_id,$encode_id" -o %i 2>/dev/null)" ||
+wait_until 300 queue_empty "$array_id" "$encode_id" ||
   fail "jobs $array_id/$encode_id still queued after 300 s: $(squeue -j "$array_id,$encode_id")"
 
 # Field NAME of a one-line `scontrol -o show job` record.
