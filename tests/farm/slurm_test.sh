@@ -7,6 +7,8 @@
 # timeout, and checks that
 #   - every task succeeded and rendered its own shard: the shards' sizes add
 #     up to the frame count (a task rendering everything would not);
+#   - the run resumed what an "interrupted" earlier run had left in the
+#     output directory: its complete frame skipped, its temporary removed;
 #   - the encode step started only after every task had ended;
 #   - the frame files are byte-identical to a local single-process run, with
 #     no stray temporaries;
@@ -84,9 +86,14 @@ frame_count=10
 # The reference: one local process, every frame.
 "$exe" render "$scene" "$path" -o "$cluster_dir/ref/frame_####.exr" "${options[@]}" --threads 1 --quiet
 
-# The farm run, through the kit.
+# The farm run, through the kit, into a directory an interrupted earlier run
+# left behind (SPEC §7): frame 3 complete, frame 5 a half-written temporary.
+# The farm must keep the first and remove the second.
 cd "$cluster_dir"
-mkdir -p farm
+mkdir -p farm/out
+cp ref/frame_0003.exr farm/out/
+head -c 100 ref/frame_0005.exr >farm/out/.frame_0005.exr.tmp-99999-0
+seeded=1
 read -r array_id encode_id < <(PATHCAST=$exe PATHCAST_LOG_DIR=$cluster_dir/farm/logs \
   bash "$source_dir/farm/slurm/submit.sh" --tasks 4 render "$scene" "$path" \
   -o "$cluster_dir/farm/out/frame_####.exr" "${options[@]}" --video "$cluster_dir/farm/video.mp4")
@@ -116,21 +123,28 @@ encode_start=$(field StartTime "$encode")
 [[ $encode_start < $latest_end ]] && fail "encode started at $encode_start, before the last task ended ($latest_end)"
 
 # Each task rendered its shard: its last progress line "frame k/n" gives the
-# shard's size n (SPEC §8); sizes are balanced and add up to every frame.
+# number n of frames it rendered (SPEC §8). Shards of 10 frames in 4 are 3,
+# 3, 2, 2 (frame 3 is in shard 3's, which skipped it), so each task rendered
+# 1 to 3 frames and together every frame but the one already complete — a
+# task rendering everything, or a frame rendered twice, shows here.
 total=0
 for ((i = 0; i < 4; i++)); do
   log=$cluster_dir/farm/logs/render_${array_id}_$i.out
   n=$(sed -n 's|^frame [0-9]*/\([0-9]*\) .*|\1|p' "$log" | tail -n 1)
   [ -n "$n" ] || fail "task $i rendered no frame (log $log)"
-  ((n >= 2 && n <= 3)) || fail "task $i rendered $n frames, expected 2 or 3 of $frame_count"
+  ((n >= 1 && n <= 3)) || fail "task $i rendered $n frames, expected 1 to 3 of $frame_count"
   total=$((total + n))
 done
-[ "$total" -eq "$frame_count" ] || fail "the tasks rendered $total frames in all, expected $frame_count"
+[ "$total" -eq $((frame_count - seeded)) ] ||
+  fail "the tasks rendered $total frames in all, expected $((frame_count - seeded))"
+grep -q "1 of 2 frames already complete" "$cluster_dir/farm/logs/render_${array_id}_3.out" ||
+  fail "task 3 did not report frame 3 as complete"
 
-# Bit for bit the local run, and nothing else in the directory.
-expected=$(cd ref && ls)
+# Bit for bit the local run, and nothing else in the directory (the stale
+# temporary is gone: `ls -A` would show it).
+expected=$(cd ref && ls -A)
 [ "$(wc -l <<<"$expected")" -eq $((2 * frame_count)) ] || fail "the reference run wrote: $expected"
-[ "$(cd farm/out && ls)" = "$expected" ] || fail "farm files differ from the reference's: $(cd farm/out && ls)"
+[ "$(cd farm/out && ls -A)" = "$expected" ] || fail "farm files differ from the reference's: $(cd farm/out && ls -A)"
 for f in $expected; do
   cmp "ref/$f" "farm/out/$f" || fail "farm/out/$f differs from the local run's"
 done
