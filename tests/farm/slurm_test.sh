@@ -87,11 +87,12 @@ frame_count=10
 "$exe" render "$scene" "$path" -o "$cluster_dir/ref/frame_####.exr" "${options[@]}" --threads 1 --quiet
 
 # The farm run, through the kit, into a directory an interrupted earlier run
-# left behind (SPEC §7): frame 3 complete, frame 5 a half-written temporary.
-# The farm must keep the first and remove the second.
+# left behind (SPEC §7): frame 3 complete (both its files: a frame is complete
+# only when every output of it exists), frame 5 a half-written temporary. The
+# farm must keep the first and remove the second.
 cd "$cluster_dir"
 mkdir -p farm/out
-cp ref/frame_0003.exr farm/out/
+cp ref/frame_0003.exr ref/frame_0003.png farm/out/
 head -c 100 ref/frame_0005.exr >farm/out/.frame_0005.exr.tmp-99999-0
 seeded=1
 read -r array_id encode_id < <(PATHCAST=$exe PATHCAST_LOG_DIR=$cluster_dir/farm/logs \
