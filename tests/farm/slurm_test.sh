@@ -12,7 +12,9 @@
 #   - the encode step started only after every task had ended;
 #   - the frame files are byte-identical to a local single-process run, with
 #     no stray temporaries;
-#   - the video exists and holds every frame.
+#   - the video exists and holds every frame;
+#   - a requeued task (as after preemption) resumes: renders nothing, changes
+#     nothing.
 # Every daemon it started is stopped, by PID, whatever happens (trap EXIT).
 #
 # Exit 77 (ctest SKIP_RETURN_CODE) when Slurm or munge are not installed or
@@ -154,5 +156,24 @@ frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream
   -of csv=p=0 farm/video.mp4) || fail "no readable video"
 [ "$frames" = "$frame_count" ] || fail "the video holds $frames frames, expected $frame_count"
 
+# Requeue, as preemption with --requeue does: task 1 runs again with the same
+# shard, finds its frames complete and renders nothing; the files stay as
+# they were. (A requeued job waits out a BeginTime of ~2 minutes; releasing
+# it with StartTime=now is what an admin would do.)
+scontrol requeue "${array_id}_1"
+scontrol update JobId="${array_id}_1" StartTime=now
+wait_until 120 queue_empty "$array_id" || fail "requeued task 1 did not finish within 120 s"
+task=$(scontrol -o show job "${array_id}_1")
+if ! succeeded "$task" || [ "$(field Restarts "$task")" != 1 ]; then
+  fail "requeued task 1: $(field JobState "$task"), exit $(field ExitCode "$task"), restarts $(field Restarts "$task")"
+fi
+log=$cluster_dir/farm/logs/render_${array_id}_1.out
+grep -q "(restart 1)" "$log" || fail "task 1 shows no restart in its log $log (--open-mode=append)"
+grep -q "3 of 3 frames already complete" "$log" || fail "requeued task 1 did not resume (log $log)"
+[ "$(cd farm/out && ls -A)" = "$expected" ] || fail "after the requeue: $(cd farm/out && ls -A)"
+for f in $expected; do
+  cmp "ref/$f" "farm/out/$f" || fail "farm/out/$f changed after the requeue"
+done
+
 echo "farm: OK: $frame_count frames on 4 Slurm array tasks equal the local run; video of $frames frames;" \
-  "encode after the array (jobs $array_id, $encode_id)" >&2
+  "encode after the array; a requeued task resumed (jobs $array_id, $encode_id)" >&2
