@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 
+#include "io/file_kind.h"
 #include "io/yaml_map.h"
 #include "io/yaml_suggest.h"
 #include "path/rotation_forms.h"
@@ -264,27 +265,11 @@ Settings read_settings(const YamlMap& top) {
   return s;
 }
 
-// The top-level map must be a camera path; say so plainly when it is
-// another pathcast file (a scene or jobs file given by mistake).
-void require_tag(const YamlNode& root) {
-  bool scene = false, batch = false;
-  for (auto it = root.yaml().begin(); it != root.yaml().end(); ++it) {
-    if (!it->first.IsScalar()) continue;
-    if (it->first.Scalar() == "camera-path") return;
-    scene = scene || it->first.Scalar() == "scene";
-    batch = batch || it->first.Scalar() == "batch";
-  }
-  std::string message = "missing 'camera-path: 1': expected " + std::string(kWhatFile);
-  if (scene) message += "; this looks like a scene file";
-  if (batch) message += "; this looks like a jobs file";
-  throw_data_error(root.mark(), message);
-}
-
 }  // namespace
 
 path::PathSpec read_camera_path(const YamlDocument& doc, Diagnostics& diagnostics) {
   const YamlNode root = doc.root_map(kWhatFile);
-  require_tag(root);
+  require_file_kind(root, FileKind::CameraPath, kWhatFile);
   const YamlMap top(root, kTopKeys);
   Settings s = read_settings(top);
 

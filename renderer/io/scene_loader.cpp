@@ -10,6 +10,7 @@
 #include <optional>
 #include <system_error>
 
+#include "io/file_kind.h"
 #include "io/yaml_map.h"
 #include "io/yaml_suggest.h"
 #include "scene/atrium.h"
@@ -234,28 +235,12 @@ scene::Object read_object(const YamlNode& node, const std::filesystem::path& bas
   return object;
 }
 
-// The top-level map must be a scene; say so plainly when it is another
-// pathcast file (SCENE and PATH swapped on the command line, say).
-void require_tag(const YamlNode& root) {
-  bool path = false, batch = false;
-  for (auto it = root.yaml().begin(); it != root.yaml().end(); ++it) {
-    if (!it->first.IsScalar()) continue;
-    if (it->first.Scalar() == "scene") return;
-    path = path || it->first.Scalar() == "camera-path";
-    batch = batch || it->first.Scalar() == "batch";
-  }
-  std::string message = "missing 'scene: 1': expected " + std::string(kWhatFile);
-  if (path) message += "; this looks like a camera path file";
-  if (batch) message += "; this looks like a jobs file";
-  throw_data_error(root.mark(), message);
-}
-
 }  // namespace
 
 scene::SceneDescription read_scene(const YamlDocument& doc, Diagnostics& diagnostics) {
   (void)diagnostics;  // no scene field warns yet; kept for symmetry with the path loader
   const YamlNode root = doc.root_map(kWhatFile);
-  require_tag(root);
+  require_file_kind(root, FileKind::Scene, kWhatFile);
   const YamlMap top(root, kTopKeys);
   top.get("scene").integer([](std::int64_t v) { return v == 1; },
                            "1 (the scene version this pathcast reads)");
