@@ -95,6 +95,9 @@ Command add_compare_command(CLI::App& cli) {
   sub->add_option("--methods", o->methods,
                   "orientation methods to compare, comma-separated, two or more (default slerp,squad)");
   add_image_options(*sub, o->r);
+  // --methods chooses the orientations; --orientation stays accepted only to
+  // say so (a usage error pointing at --methods), hidden from the help.
+  sub->get_option("--orientation")->group("");
   // Of the frame options only those that make sense for one composed video.
   RenderOptions& r = o->r;
   r.frames_opt = sub->add_option("--frames", r.frames,
