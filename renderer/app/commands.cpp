@@ -8,6 +8,7 @@ void register_commands(CLI::App& cli, std::vector<Command>& out) {
   out.push_back(add_sample_command(cli));
   out.push_back(add_metrics_command(cli));
   out.push_back(add_compare_command(cli));
+  out.push_back(add_batch_command(cli));
   out.push_back(add_info_command(cli));
 }
 

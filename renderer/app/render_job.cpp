@@ -24,11 +24,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Frames in flight between the renderer and the writers: enough to keep
-// both busy, few enough that memory stays a handful of films.
-constexpr std::size_t kQueueCapacity = 3;
-constexpr int kWriterThreads = 2;
-
 // The deepest ancestor of `dir` that exists (dir itself if it does).
 fs::path existing_ancestor(fs::path dir) {
   std::error_code ec;
@@ -106,31 +101,34 @@ std::size_t remove_stale_temporaries(const RenderRequest& request) {
   return output::remove_stale_temporaries(finals);
 }
 
+output::FrameJob render_job_frame(const render::EmbreeScene& scene, const RenderRequest& request, int k) {
+  using Clock = std::chrono::steady_clock;
+  const path::Pose pose = request.camera.pose_at(request.camera.frame_time(k));
+  output::FrameJob frame;
+  const auto start = Clock::now();
+  render::render_frame(scene, pose, request.settings, k, frame.film);
+  frame.render_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  frame.metadata = output::make_frame_metadata(k, pose, std::string(path::to_string(request.camera.orientation_method())),
+                                               std::string(path::to_string(request.camera.position_method())),
+                                               PATHCAST_VERSION_STRING);
+  if (request.output) frame.targets = request.output->targets(k);
+  return frame;
+}
+
 JobResult render_frames(const render::EmbreeScene& scene, const RenderRequest& request,
                         const FramePlan& plan) {
   using Clock = std::chrono::steady_clock;
   JobResult result;
   const auto start = Clock::now();
   Progress progress(static_cast<int>(plan.to_render.size()), request.progress);
-  output::WriteQueue queue(kQueueCapacity, kWriterThreads, [&progress](const output::FrameWritten& w) {
+  output::WriteQueue queue(kWriteQueueCapacity, kWriterThreads, [&progress](const output::FrameWritten& w) {
     progress.frame_done(w.render_seconds, w.write_seconds);
   });
-  const std::string orientation(path::to_string(request.camera.orientation_method()));
-  const std::string position(path::to_string(request.camera.position_method()));
-
   for (int k : plan.to_render) {
     if ((result.stop_signal = StopOnSignals::requested()) != 0) break;
-    const path::Pose pose = request.camera.pose_at(request.camera.frame_time(k));
-    render::Film film;
-    const auto frame_start = Clock::now();
-    render::render_frame(scene, pose, request.settings, k, film);
-    const double seconds = std::chrono::duration<double>(Clock::now() - frame_start).count();
-    result.render_seconds += seconds;
-    std::vector<output::OutputTarget> targets;
-    if (request.output) targets = request.output->targets(k);
-    queue.push(std::move(film),
-               output::make_frame_metadata(k, pose, orientation, position, PATHCAST_VERSION_STRING),
-               std::move(targets), seconds);
+    output::FrameJob frame = render_job_frame(scene, request, k);
+    result.render_seconds += frame.render_seconds;
+    queue.push(std::move(frame));
     ++result.rendered;
   }
   queue.finish();  // the frames rendered are complete on disk, stop or not

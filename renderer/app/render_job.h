@@ -22,6 +22,7 @@
 
 #include "app/progress.h"
 #include "output/output_pattern.h"
+#include "output/write_queue.h"
 #include "path/camera_path.h"
 #include "render/embree_scene.h"
 #include "scene/scene.h"
@@ -69,6 +70,17 @@ struct JobResult {
 // returns early with stop_signal set. Errors writing (exit 73) are rethrown.
 JobResult render_frames(const render::EmbreeScene& scene, const RenderRequest& request,
                         const FramePlan& plan);
+
+// Ray casts frame `k` of the request into a frame ready for a WriteQueue:
+// film, metadata and targets (none without output), its render time set.
+// The step render_frames repeats; `batch` interleaves it across jobs.
+output::FrameJob render_job_frame(const render::EmbreeScene& scene, const RenderRequest& request, int k);
+
+// The write queue's size for a render loop: frames in flight between the
+// renderer and the writers — enough to keep both busy, few enough that
+// memory stays a handful of films.
+inline constexpr std::size_t kWriteQueueCapacity = 3;
+inline constexpr int kWriterThreads = 2;
 
 // Encodes request.video from every frame of the path (request.frames must be
 // all of them; the commands refuse --video otherwise). No-op without a video.

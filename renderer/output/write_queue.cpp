@@ -6,8 +6,8 @@
 
 namespace pathcast::output {
 
-WriteQueue::WriteQueue(std::size_t capacity, int writers, Callback on_written)
-    : capacity_(capacity < 1 ? 1 : capacity), on_written_(std::move(on_written)) {
+WriteQueue::WriteQueue(std::size_t capacity, int writers, Callback on_written, ErrorCallback on_error)
+    : capacity_(capacity < 1 ? 1 : capacity), on_written_(std::move(on_written)), on_error_(std::move(on_error)) {
   const int n = writers < 1 ? 1 : writers;
   writers_.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) writers_.emplace_back([this] { writer_loop(); });
@@ -68,10 +68,14 @@ void WriteQueue::writer_loop() {
       const auto start = Clock::now();
       write_frame(job.film, job.metadata, job.targets);
       const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-      if (on_written_) on_written_({job.metadata.frame, job.render_seconds, seconds});
+      if (on_written_) on_written_({job.metadata.frame, job.render_seconds, seconds, job.tag});
       std::lock_guard lock(mutex_);
       ++written_;
     } catch (...) {
+      if (on_error_) {
+        on_error_({job.metadata.frame, job.render_seconds, 0.0, job.tag}, std::current_exception());
+        continue;
+      }
       std::lock_guard lock(mutex_);
       if (!error_) error_ = std::current_exception();
       pending_.clear();  // stop: the run is failing, write nothing more

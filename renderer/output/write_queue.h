@@ -7,6 +7,7 @@
 
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <exception>
 #include <functional>
@@ -23,21 +24,28 @@ struct FrameJob {
   FrameMetadata metadata;
   std::vector<OutputTarget> targets;  // may be empty: nothing written (e.g. --no-output)
   double render_seconds = 0.0;        // passed through to the callback (progress)
+  std::uint64_t tag = 0;              // the caller's, passed through to the callbacks (e.g. a batch job)
 };
 
 struct FrameWritten {
   int frame = 0;
   double render_seconds = 0.0;
   double write_seconds = 0.0;  // encoding + atomic writing of all targets
+  std::uint64_t tag = 0;       // FrameJob::tag
 };
 
 class WriteQueue {
  public:
   using Callback = std::function<void(const FrameWritten&)>;
+  // Called instead of failing the queue when set: the frame (tag, frame
+  // number) could not be written; the queue goes on with the next frames
+  // (a batch whose other jobs write elsewhere keeps going).
+  using ErrorCallback = std::function<void(const FrameWritten&, std::exception_ptr)>;
 
   // `on_written` runs on a writer thread after each frame's files are
-  // complete; it must be thread-safe when writers > 1.
-  explicit WriteQueue(std::size_t capacity = 3, int writers = 2, Callback on_written = {});
+  // complete; it must be thread-safe when writers > 1 (so must `on_error`).
+  explicit WriteQueue(std::size_t capacity = 3, int writers = 2, Callback on_written = {},
+                      ErrorCallback on_error = {});
   ~WriteQueue();  // finishes; errors not yet reported are dropped
   WriteQueue(const WriteQueue&) = delete;
   WriteQueue& operator=(const WriteQueue&) = delete;
@@ -61,6 +69,7 @@ class WriteQueue {
 
   const std::size_t capacity_;
   Callback on_written_;
+  ErrorCallback on_error_;
   mutable std::mutex mutex_;
   std::condition_variable not_full_, not_empty_;
   std::deque<FrameJob> pending_;

@@ -105,16 +105,16 @@ TEST(JobsLoader, Errors) {
   EXPECT_TRUE(throws_error(bad("scene: 1\nobjects: []\n"), ExitCode::DataError, "j.yaml:1:1",
                            {"missing 'batch: 1'", "looks like a scene file"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs: []\n"), ExitCode::DataError, "j.yaml:2:7",
-                           {"jobs: expected a non-empty list of jobs", "found a list of 0 items"}));
+                           {"jobs: expected a non-empty list of jobs", "found an empty list"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\n"), ExitCode::DataError, "j.yaml:1:1", {"missing required key 'jobs'"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - {name: a, scene: s.yaml, path: p.yaml}\n"),
                            ExitCode::DataError, "j.yaml:3:5", {"jobs[0]: missing required key 'output'"}));
-  EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n" + kJob + kJob), ExitCode::DataError, "j.yaml:4:13",
-                           {"jobs[1].name: duplicate job name 'a'", "first given at line 3, column 13"}));
+  EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n" + kJob + kJob), ExitCode::DataError, "j.yaml:4:12",
+                           {"jobs[1].name: duplicate job name 'a'", "first given at line 3, column 12"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - {name: 'a b', scene: s, path: p, output: o.png}\n"),
-                           ExitCode::DataError, "j.yaml:3:13", {"jobs[0].name: expected a job name", "found \"a b\""}));
+                           ExitCode::DataError, "j.yaml:3:12", {"jobs[0].name: expected a job name", "found \"a b\""}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - {name: ../x, scene: s, path: p, output: o.png}\n"),
-                           ExitCode::DataError, "j.yaml:3:13", {"jobs[0].name", "found '../x'"}));
+                           ExitCode::DataError, "j.yaml:3:12", {"jobs[0].name", "found '../x'"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\ndefaults: {widht: 3}\njobs:\n" + kJob), ExitCode::DataError,
                            "j.yaml:2:12", {"defaults: unknown key 'widht'", "did you mean 'width'?"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\ndefaults: {output: x.png}\njobs:\n" + kJob), ExitCode::DataError,
@@ -134,7 +134,7 @@ TEST(JobsLoader, Errors) {
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - {name: a, scene: '', path: p, output: o.png}\n"),
                            ExitCode::DataError, "j.yaml:3:22", {"jobs[0].scene: expected a scene file name"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - {name: a, scene: s, path: [p], output: o.png}\n"),
-                           ExitCode::DataError, "j.yaml:3:30", {"jobs[0].path: expected a camera path file name"}));
+                           ExitCode::DataError, "j.yaml:3:31", {"jobs[0].path: expected a camera path file name"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - name: a\n    name: b\n"), ExitCode::DataError, "j.yaml:4:5",
                            {"duplicate key 'name'"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - a\n"), ExitCode::DataError, "j.yaml:3:5",

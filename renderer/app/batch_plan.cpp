@@ -1,0 +1,234 @@
+#include "app/batch_plan.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <numeric>
+#include <system_error>
+
+#include "base/error.h"
+#include "io/path_loader.h"
+#include "io/scene_loader.h"
+
+namespace pathcast::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A scene or path file named by a job must exist: 66 at the field naming it.
+void require_input(const io::Located<std::string>& file, const std::string& what) {
+  std::error_code ec;
+  const auto status = fs::status(file.value, ec);
+  std::string problem;
+  if (!fs::exists(status))
+    problem = what + " file not found: " + file.value;
+  else if (fs::is_directory(status))
+    problem = "expected a " + what + " file, found a directory: " + file.value;
+  else if (::access(file.value.c_str(), R_OK) != 0)
+    problem = what + " file not readable: " + file.value;
+  if (!problem.empty()) throw Error(ExitCode::NoInput, file.where, file.field + ": " + problem);
+}
+
+std::string canonical(const std::string& file) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(file, ec);
+  return ec ? fs::absolute(file).lexically_normal().string() : p.string();
+}
+
+// Runs `f`; a usage error it throws (the checks shared with `render` speak of
+// the command line) becomes a data error at the jobs file's field.
+template <class T, class F>
+auto at_field(const io::Located<T>& where, const std::string& job_note, F&& f) {
+  try {
+    return f();
+  } catch (const Error& e) {
+    if (e.code() != ExitCode::Usage) throw;
+    throw Error(ExitCode::DataError, where.where, where.field + ": " + e.message() + job_note);
+  }
+}
+
+// Runs `f`; a usage error names the job it is about (a command-line option
+// that does not fit one of the jobs).
+template <class F>
+auto for_job(const std::string& name, F&& f) {
+  try {
+    return f();
+  } catch (const Error& e) {
+    if (e.code() != ExitCode::Usage) throw;
+    throw Error(ExitCode::Usage, "job '" + name + "': " + e.message());
+  }
+}
+
+// The files every job writes, to find two jobs writing the same one.
+class OutputClaims {
+ public:
+  void claim(const fs::path& file, int job, const io::JobsFile& jobs, const io::Located<std::string>& field,
+             const std::string& what) {
+    const std::string key = fs::absolute(file).lexically_normal().string();
+    const auto [it, fresh] = owner_.emplace(key, job);
+    if (fresh || it->second == job) return;
+    const io::JobSpec& other = jobs.jobs[static_cast<std::size_t>(it->second)];
+    throw Error(ExitCode::DataError, field.where,
+                field.field + ": " + what + " " + file.string() + ", which job '" + other.name.value + "' (" +
+                    other.field + ") also writes: expected files of its own");
+  }
+
+ private:
+  std::map<std::string, int> owner_;
+};
+
+struct Loaded {
+  std::map<std::string, path::PathSpec> paths;  // by canonical path file
+};
+
+}  // namespace
+
+BatchPlan plan_batch(const io::JobsFile& file, const BatchSettings& settings) {
+  const RenderOptions& cli = *settings.cli;
+  // The command line first (64), before any other file is read.
+  const auto orientation_override = orientation_option(cli);
+  const auto position_override = position_option(cli);
+  apply_image_options(cli, scene::RenderSettings{});
+  const std::optional<std::string> cli_frames = frames_option(cli);
+
+  BatchPlan plan;
+  plan.jobs_file = file.file;
+  Loaded loaded;
+  OutputClaims claims;
+  std::vector<std::vector<int>> selections;
+
+  for (std::size_t j = 0; j < file.jobs.size(); ++j) {
+    const io::JobSpec& spec = file.jobs[j];
+    const io::JobOptions o = io::merge_options(file.defaults, spec.options);
+    // A field inherited from the defaults names the job it fails for.
+    auto note = [&](const auto& located) {
+      return located.field.rfind(spec.field, 0) == 0 ? std::string() : " (in job '" + spec.name.value + "')";
+    };
+    const std::string& name = spec.name.value;
+
+    // Inputs: each scene and path file read once, whatever the number of jobs using it.
+    require_input(spec.scene, "scene");
+    require_input(spec.path, "camera path");
+    const std::string scene_key = canonical(spec.scene.value);
+    if (!plan.scenes.count(scene_key)) {
+      io::Diagnostics d;
+      plan.scenes.emplace(scene_key, io::load_scene(spec.scene.value, d));
+      d.print(stderr);
+    }
+    const std::string path_key = canonical(spec.path.value);
+    if (!loaded.paths.count(path_key)) {
+      io::Diagnostics d;
+      loaded.paths.emplace(path_key, io::load_camera_path(spec.path.value, d));
+      d.print(stderr);
+    }
+    const path::PathSpec& path_spec = loaded.paths.at(path_key);
+    const scene::SceneDescription& description = plan.scenes.at(scene_key);
+
+    // Methods: the command line over the job over the path file.
+    path::PositionMethod position = path_spec.position;
+    if (o.position) {
+      position = o.position->value;
+      if (position == path::PositionMethod::Lagrange && path_spec.loop && !position_override)
+        throw_data_error(o.position->where,
+                         o.position->field + ": lagrange cannot close a loop (it is one polynomial through all "
+                         "keys), and " + spec.path.value + " has 'loop: true'" + note(*o.position) +
+                         ": expected linear or bezier");
+    }
+    if (position_override) {
+      position = *position_override;
+      if (position == path::PositionMethod::Lagrange && path_spec.loop)
+        throw_usage_error("--position lagrange cannot close a loop (it is one polynomial through all keys); job '" +
+                          name + "' renders " + spec.path.value + ", which has 'loop: true'");
+    }
+    const path::OrientationMethod orientation =
+        orientation_override.value_or(o.orientation ? o.orientation->value : path_spec.orientation);
+    const path::CameraPath camera(path_spec, orientation, position);
+    const int frame_count = camera.frame_count();
+
+    // Settings: the scene's, the job's, the command line's.
+    scene::RenderSettings s = description.render;
+    if (o.width) s.width = o.width->value;
+    if (o.height) s.height = o.height->value;
+    if (o.spp) s.spp = o.spp->value;
+    if (o.integrator) s.integrator = o.integrator->value;
+    s = apply_image_options(cli, s);
+
+    // Frames: the command line's range over the job's.
+    std::vector<int> own_selection = all_frames(camera);
+    if (o.frames)
+      own_selection = at_field(*o.frames, note(*o.frames),
+                               [&] { return parse_frame_range(o.frames->value, frame_count); });
+    const std::vector<int> selection =
+        cli_frames ? for_job(name, [&] { return parse_frame_range(*cli_frames, frame_count); })
+                   : own_selection;
+
+    const bool png = cli.png || (o.png && o.png->value), exr = cli.exr || (o.exr && o.exr->value);
+    const output::OutputPattern pattern =
+        at_field(spec.output, "", [&] { return output::OutputPattern(spec.output.value, png, exr); });
+    at_field(spec.output, "", [&] { pattern.check_frame_count(own_selection.size()); return 0; });
+    for_job(name, [&] { pattern.check_frame_count(selection.size()); return 0; });
+
+    std::optional<fs::path> video;
+    if (spec.video) {
+      video = fs::path(spec.video->value);
+      if (static_cast<int>(own_selection.size()) != frame_count)
+        throw_data_error(spec.video->where,
+                         spec.video->field + ": a video needs every frame of the path, but " + o.frames->field +
+                             " selects " + std::to_string(own_selection.size()) + " of its " +
+                             std::to_string(frame_count) + " frames: expected no 'frames' for a job with a video");
+    }
+
+    for (int k : selection)
+      for (const output::OutputTarget& t : pattern.targets(k))
+        claims.claim(t.path, static_cast<int>(j), file, spec.output, "frame " + std::to_string(k) + " goes to");
+    if (spec.video) claims.claim(*video, static_cast<int>(j), file, *spec.video, "the video goes to");
+
+    std::optional<output::OutputPattern> output;
+    if (!cli.no_output) output = pattern;
+    RenderRequest request{camera,     s,       {}, std::move(output), cli.force, std::nullopt,
+                          cli.quiet ? ProgressMode::Quiet : ProgressMode::Auto};
+    plan.jobs.push_back(BatchJob{name, scene_key, std::move(request), frame_count,
+                                 static_cast<int>(selection.size()), video, ""});
+    selections.push_back(selection);
+  }
+
+  // The pairs of the whole batch, then this process's shard of them.
+  std::vector<WorkItem> all;
+  for (std::size_t j = 0; j < selections.size(); ++j)
+    for (int k : selections[j]) all.push_back({static_cast<int>(j), k});
+  plan.selected_total = static_cast<int>(all.size());
+  if (!settings.encode_only) {
+    if (const auto text = shard_option(cli); text && !text->empty())
+      plan.shard = parse_shard(*text);
+    else if (const auto env = shard_from_environment(settings.environment))
+      plan.shard = *env;
+  }
+  std::vector<int> indices(all.size());
+  std::iota(indices.begin(), indices.end(), 0);
+  if (plan.shard.count > 1) indices = apply_shard(indices, plan.shard);
+  for (int i : indices) {
+    plan.owned.push_back(all[static_cast<std::size_t>(i)]);
+    plan.jobs[static_cast<std::size_t>(all[static_cast<std::size_t>(i)].job)].request.frames.push_back(
+        all[static_cast<std::size_t>(i)].frame);
+  }
+
+  // Who encodes the videos: a run that owns every frame of the job.
+  for (BatchJob& job : plan.jobs) {
+    if (!job.video) continue;
+    if (cli.no_output)
+      job.video_note = "--no-output writes no frames to encode";
+    else if (plan.shard.count > 1)
+      job.video_note = "shard " + std::to_string(plan.shard.index) + "/" + std::to_string(plan.shard.count) +
+                       " (from " + plan.shard.source + ") renders part of it; run 'pathcast batch " + file.file +
+                       " --encode-only' once every shard is done";
+    else if (job.selected != job.frame_count)
+      job.video_note = "--frames renders " + std::to_string(job.selected) + " of its " +
+                       std::to_string(job.frame_count) + " frames";
+    else
+      job.request.video = job.video;
+  }
+  return plan;
+}
+
+}  // namespace pathcast::app

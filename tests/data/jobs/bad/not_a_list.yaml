@@ -1,0 +1,4 @@
+# jobs must be a list
+batch: 1
+jobs:
+  name: a
