@@ -2,11 +2,11 @@
 # ctest farm.slurm (label `farm`; SPEC §9): renders through a real Slurm.
 #
 # Starts a single-node Slurm cluster on this machine (slurm_cluster.sh),
-# submits a render with the repo's kit (farm/slurm/submit.sh: an array of 4
-# tasks, then the encode step depending on it), waits for both with a bounded
-# timeout, and checks that
-#   - every task succeeded and rendered its own shard: the shards' sizes add
-#     up to the frame count (a task rendering everything would not);
+# submits a two-job `pathcast batch` with the repo's kit (farm/slurm/submit.sh:
+# an array of 4 tasks, then `--encode-only` depending on it), waits for both
+# with a bounded timeout, and checks that
+#   - every task succeeded and rendered its own shard: the shards' counts add
+#     up to the batch (a task rendering everything would not);
 #   - the run resumed what an "interrupted" earlier run had left in the
 #     output directory: its complete frame skipped, its temporary removed;
 #   - the encode step started only after every task had ended;
@@ -79,27 +79,48 @@ trap 'exit 129' HUP
 
 cluster_start
 
-# The job: tiny frames, EXR with AOVs plus PNG, 10 frames.
+# The batch: two jobs over one scene (so each task builds it once), tiny
+# frames, EXR with AOVs plus PNG; 10 frames each, 20 (job, frame) pairs in
+# all, which 4 shards split 5/5/5/5 (SPEC §8). Only `shaded` has a video.
 scene=$source_dir/scenes/primitives.yaml
 path=$source_dir/tests/farm/data/short_orbit.yaml
-options=(--width 48 --height 27 --spp 2 --png)
-frame_count=10
+pairs=20
+write_jobs() {
+  mkdir -p "$1"
+  cat >"$1/jobs.yaml" <<EOF
+batch: 1
+defaults: {width: 48, height: 27, spp: 2, png: true}
+jobs:
+  - name: shaded
+    scene: $scene
+    path: $path
+    output: out/shaded/frame_####.exr
+    video: shaded.mp4
+  - name: normals
+    scene: $scene
+    path: $path
+    output: out/normals/frame_####.exr
+    integrator: normals
+    orientation: slerp
+EOF
+}
+cd "$cluster_dir"
+write_jobs ref
+write_jobs farm
 
-# The reference: one local process, every frame.
-"$exe" render "$scene" "$path" -o "$cluster_dir/ref/frame_####.exr" "${options[@]}" --threads 1 --quiet
+# The reference: one local process, every frame of both jobs.
+"$exe" batch ref/jobs.yaml --threads 1 --quiet
 
 # The farm run, through the kit, into a directory an interrupted earlier run
-# left behind (SPEC §7): frame 3 complete (both its files: a frame is complete
-# only when every output of it exists), frame 5 a half-written temporary. The
-# farm must keep the first and remove the second.
-cd "$cluster_dir"
-mkdir -p farm/out
-cp ref/frame_0003.exr ref/frame_0003.png farm/out/
-head -c 100 ref/frame_0005.exr >farm/out/.frame_0005.exr.tmp-99999-0
+# left behind (SPEC §7): shaded frame 3 complete (both its files: a frame is
+# complete only when every output of it exists), normals frame 5 a
+# half-written temporary. The farm must keep the first and remove the second.
+mkdir -p farm/out/shaded farm/out/normals
+cp ref/out/shaded/frame_0003.exr ref/out/shaded/frame_0003.png farm/out/shaded/
+head -c 100 ref/out/normals/frame_0005.exr >farm/out/normals/.frame_0005.exr.tmp-99999-0
 seeded=1
 read -r array_id encode_id < <(PATHCAST=$exe PATHCAST_LOG_DIR=$cluster_dir/farm/logs \
-  bash "$source_dir/farm/slurm/submit.sh" --tasks 4 render "$scene" "$path" \
-  -o "$cluster_dir/farm/out/frame_####.exr" "${options[@]}" --video "$cluster_dir/farm/video.mp4")
+  bash "$source_dir/farm/slurm/submit.sh" farm/jobs.yaml 4)
 [ -n "${encode_id:-}" ] || fail "submit.sh did not print two job ids"
 
 # Wait until neither job is pending or running (or 300 s pass).
@@ -125,36 +146,45 @@ succeeded "$encode" || fail "encode job: $(field JobState "$encode"), exit $(fie
 encode_start=$(field StartTime "$encode")
 [[ $encode_start < $latest_end ]] && fail "encode started at $encode_start, before the last task ended ($latest_end)"
 
-# Each task rendered its shard: its last progress line "frame k/n" gives the
-# number n of frames it rendered (SPEC §8). Shards of 10 frames in 4 are 3,
-# 3, 2, 2 (frame 3 is in shard 3's, which skipped it), so each task rendered
-# 1 to 3 frames and together every frame but the one already complete — a
-# task rendering everything, or a frame rendered twice, shows here.
-total=0
+# Each task did its own shard, from the Slurm variables: its summary line
+# ("batch: 2 jobs (2 ok, 0 failed), shard I/4, 5 frames: R rendered, S
+# skipped, 0 failed; …") names shard I/4 of 5 pairs; together the tasks
+# rendered every pair but the seeded one and skipped exactly that one — a
+# task rendering everything, or a pair rendered twice, shows here.
+summary() { grep '^pathcast: batch: ' "$1" | tail -n 1; }
+rendered=0
+skipped=0
 for ((i = 0; i < 4; i++)); do
-  log=$cluster_dir/farm/logs/render_${array_id}_$i.out
-  n=$(sed -n 's|^frame [0-9]*/\([0-9]*\) .*|\1|p' "$log" | tail -n 1)
-  [ -n "$n" ] || fail "task $i rendered no frame (log $log)"
-  ((n >= 1 && n <= 3)) || fail "task $i rendered $n frames, expected 1 to 3 of $frame_count"
-  total=$((total + n))
+  log=farm/logs/render_${array_id}_$i.out
+  line=$(summary "$log")
+  [[ $line =~ \ shard\ $i/4,\ 5\ frames:\ ([0-9]+)\ rendered,\ ([0-9]+)\ skipped,\ 0\ failed ]] ||
+    fail "task $i: expected shard $i/4 of 5 frames, none failed; its log $log says: ${line:-nothing}"
+  rendered=$((rendered + BASH_REMATCH[1]))
+  skipped=$((skipped + BASH_REMATCH[2]))
+  [ -s "farm/jobs.summary.shard-$i-of-4.json" ] || fail "task $i wrote no JSON summary"
 done
-[ "$total" -eq $((frame_count - seeded)) ] ||
-  fail "the tasks rendered $total frames in all, expected $((frame_count - seeded))"
-grep -q "1 of 2 frames already complete" "$cluster_dir/farm/logs/render_${array_id}_3.out" ||
-  fail "task 3 did not report frame 3 as complete"
+((rendered == pairs - seeded && skipped == seeded)) ||
+  fail "the tasks rendered $rendered and skipped $skipped frames, expected $((pairs - seeded)) and $seeded"
+[[ $(summary "farm/logs/encode_$encode_id.out") == *", 1 video encoded;"* ]] ||
+  fail "the encode step did not encode the one video: $(summary "farm/logs/encode_$encode_id.out")"
 
-# Bit for bit the local run, and nothing else in the directory (the stale
-# temporary is gone: `ls -A` would show it).
-expected=$(cd ref && ls -A)
-[ "$(wc -l <<<"$expected")" -eq $((2 * frame_count)) ] || fail "the reference run wrote: $expected"
-[ "$(cd farm/out && ls -A)" = "$expected" ] || fail "farm files differ from the reference's: $(cd farm/out && ls -A)"
-for f in $expected; do
-  cmp "ref/$f" "farm/out/$f" || fail "farm/out/$f differs from the local run's"
-done
-
+# Bit for bit the local run, and nothing else (the stale temporary is gone:
+# find lists dot files).
+files() { (cd "$1" && find . -type f | sort); }
+expected=$(files ref/out)
+[ "$(wc -l <<<"$expected")" -eq $((2 * pairs)) ] || fail "the reference run wrote: $expected"
+[ "$(files farm/out)" = "$expected" ] || fail "farm files differ from the reference's: $(files farm/out)"
+same_as_reference() {
+  local f
+  for f in $expected; do
+    cmp "ref/out/$f" "farm/out/$f" || fail "farm/out/$f differs from the local run's $1"
+  done
+}
+same_as_reference ""
+[ ! -e farm/normals.mp4 ] || fail "a video for the job without 'video:'"
 frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames \
-  -of csv=p=0 farm/video.mp4) || fail "no readable video"
-[ "$frames" = "$frame_count" ] || fail "the video holds $frames frames, expected $frame_count"
+  -of csv=p=0 farm/shaded.mp4) || fail "no readable video"
+[ "$frames" = 10 ] || fail "the video holds $frames frames, expected 10"
 
 # Requeue, as preemption with --requeue does: task 1 runs again with the same
 # shard, finds its frames complete and renders nothing; the files stay as
@@ -167,13 +197,12 @@ task=$(scontrol -o show job "${array_id}_1")
 if ! succeeded "$task" || [ "$(field Restarts "$task")" != 1 ]; then
   fail "requeued task 1: $(field JobState "$task"), exit $(field ExitCode "$task"), restarts $(field Restarts "$task")"
 fi
-log=$cluster_dir/farm/logs/render_${array_id}_1.out
+log=farm/logs/render_${array_id}_1.out
 grep -q "(restart 1)" "$log" || fail "task 1 shows no restart in its log $log (--open-mode=append)"
-grep -q "3 of 3 frames already complete" "$log" || fail "requeued task 1 did not resume (log $log)"
-[ "$(cd farm/out && ls -A)" = "$expected" ] || fail "after the requeue: $(cd farm/out && ls -A)"
-for f in $expected; do
-  cmp "ref/$f" "farm/out/$f" || fail "farm/out/$f changed after the requeue"
-done
+[[ $(summary "$log") == *" 5 frames: 0 rendered, 5 skipped, 0 failed;"* ]] ||
+  fail "requeued task 1 did not resume: $(summary "$log")"
+[ "$(files farm/out)" = "$expected" ] || fail "after the requeue: $(files farm/out)"
+same_as_reference "after the requeue"
 
-echo "farm: OK: $frame_count frames on 4 Slurm array tasks equal the local run; video of $frames frames;" \
-  "encode after the array; a requeued task resumed (jobs $array_id, $encode_id)" >&2
+echo "farm: OK: $pairs frames of 2 jobs on 4 Slurm array tasks equal the local run; video of $frames" \
+  "frames encoded after the array; a requeued task resumed (jobs $array_id, $encode_id)" >&2
