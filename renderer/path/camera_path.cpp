@@ -1,30 +1,37 @@
 #include "path/camera_path.h"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include "path/orientation.h"
 #include "path/position.h"
+#include "path/retiming.h"
 
 namespace pathcast::path {
 
 struct CameraPath::Impl {
   PathSpec spec;
-  std::vector<double> times;  // segment boundaries: n key times (+ duration on a loop)
+  std::vector<double> keyed;  // keyed segment boundaries: n key times (+ duration on a loop)
+  std::vector<double> times;  // the times the keys are reached: `keyed`, or re-timed (constant-speed)
   OrientationCurve orientation;
   KeyCurve<glm::dvec3> position;
   KeyCurve<double> fov;
+  std::optional<Retiming> retiming;  // timing: constant-speed (SPEC §4)
   Pose first, last;  // the poses at start_time() and end_time(), exact
   int frames = 0;
 
   int segments() const { return static_cast<int>(times.size()) - 1; }
-  double h_of(int seg, double t) const { return (t - times[seg]) / (times[seg + 1] - times[seg]); }
+  double h_of(int seg, double tau) const { return (tau - keyed[seg]) / (keyed[seg + 1] - keyed[seg]); }
+  // The curves are keyed in τ; with constant-speed timing τ = τ(t).
   Pose segment_pose(int seg, double t) const {
-    const double h = h_of(seg, t);
-    return {t, position.eval(seg, h, t), orientation.eval(seg, h), fov.eval(seg, h, t)};
+    const double tau = retiming ? retiming->keyed_time(position, seg, t) : t;
+    const double h = h_of(seg, tau);
+    return {t, position.eval(seg, h, tau), orientation.eval(seg, h), fov.eval(seg, h, tau)};
   }
+  Motion retimed_motion(int seg, double t) const;
 };
 
 namespace {
@@ -55,6 +62,31 @@ int count_frames(const PathSpec& s) {
 
 }  // namespace
 
+// Derivatives through the re-timing map: the keyed curves' derivatives at
+// τ(t) composed with the jet of τ (the chain rule to third order).
+Motion CameraPath::Impl::retimed_motion(int seg, double t) const {
+  const Impl& d = *this;
+  const Jet tau = d.retiming->keyed_time_jet(d.position, seg, t);
+  const double dt = d.keyed[seg + 1] - d.keyed[seg];
+  const double h = d.h_of(seg, tau.value());
+  const CurveDerivatives<glm::dvec3> p = d.position.derivatives(seg, h, tau.value());
+  const CurveDerivatives<double> f = d.fov.derivatives(seg, h, tau.value());
+  const glm::dvec3 p0 = d.position.eval(seg, h, tau.value());
+  Motion out;
+  for (int k = 0; k < 3; ++k) {
+    const Jet x = compose(tau, p0[k], p.d1[k], p.d2[k], p.d3[k]);
+    out.velocity[k] = x.derivative(1);
+    out.acceleration[k] = x.derivative(2);
+    out.jerk[k] = x.derivative(3);
+  }
+  out.fov_rate = compose(tau, 0.0, f.d1, f.d2, f.d3).derivative(1);
+  const AngularMotion w = d.orientation.motion(seg, (1.0 / dt) * (tau - Jet(d.keyed[seg])));
+  out.omega = w.omega;
+  out.alpha = w.alpha;
+  out.angular_jerk = w.jerk;
+  return out;
+}
+
 CameraPath::CameraPath(const PathSpec& spec) : CameraPath(spec, spec.orientation, spec.position) {}
 
 CameraPath::CameraPath(const PathSpec& spec, OrientationMethod orientation, PositionMethod position) {
@@ -71,18 +103,23 @@ CameraPath::CameraPath(const PathSpec& spec, OrientationMethod orientation, Posi
   std::vector<std::optional<glm::dvec3>> in(n), out(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Keyframe& k = spec.keys[i];
-    impl->times.push_back(k.t);
+    impl->keyed.push_back(k.t);
     q[i] = k.orientation;
     p[i] = k.position;
     fov[i] = k.fov_deg;
     in[i] = k.handles.in;
     out[i] = k.handles.out;
   }
-  if (spec.loop) impl->times.push_back(spec.duration);
+  if (spec.loop) impl->keyed.push_back(spec.duration);
 
-  impl->orientation = OrientationCurve(orientation, q, impl->times, spec.loop);
-  impl->position = KeyCurve<glm::dvec3>(position, p, impl->times, spec.loop, in, out);
-  impl->fov = KeyCurve<double>(position, fov, impl->times, spec.loop);
+  impl->orientation = OrientationCurve(orientation, q, impl->keyed, spec.loop);
+  impl->position = KeyCurve<glm::dvec3>(position, p, impl->keyed, spec.loop, in, out);
+  impl->fov = KeyCurve<double>(position, fov, impl->keyed, spec.loop);
+  impl->times = impl->keyed;
+  if (spec.timing == Timing::ConstantSpeed) {
+    impl->retiming = Retiming(impl->position, impl->keyed, spec.loop, spec.ease);
+    impl->times = impl->retiming->times();
+  }
 
   // The ends are the keys themselves, not a segment's h = 1 (SPEC §4: every
   // key pose is reached exactly; a loop's end is key 0 again).
@@ -123,6 +160,7 @@ Motion CameraPath::motion_at(double t, Side side) const {
     if (side == Side::Left && t == d.times[seg] && seg > 0) --seg;  // the segment ending here
   }
 
+  if (d.retiming) return d.retimed_motion(seg, t);
   const double h = d.h_of(seg, t);
   const AngularMotion w = d.orientation.motion(seg, h);
   const CurveDerivatives<glm::dvec3> p = d.position.derivatives(seg, h, t);

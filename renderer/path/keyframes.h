@@ -12,14 +12,19 @@
 
 namespace pathcast::path {
 
-enum class OrientationMethod { Slerp, Squad, SquadUniform };
+enum class OrientationMethod { Slerp, Squad, SquadUniform, C2Spline };
 enum class PositionMethod { Linear, Bezier, Lagrange };
+// SPEC §4 `timing`: `keys` keeps the keyed times; `constant-speed` re-times
+// every stretch between position holds to constant speed along the curve.
+enum class Timing { Keys, ConstantSpeed };
 
 // Names as written in files and on the command line (SPEC §3).
 std::string_view to_string(OrientationMethod m);
 std::string_view to_string(PositionMethod m);
 std::optional<OrientationMethod> parse_orientation_method(std::string_view name);
 std::optional<PositionMethod> parse_position_method(std::string_view name);
+std::string_view to_string(Timing m);
+std::optional<Timing> parse_timing(std::string_view name);
 
 // Explicit Bézier control points next to a key (absolute positions, SPEC §3).
 struct BezierHandles {
@@ -35,6 +40,13 @@ struct Keyframe {
   BezierHandles handles;
 };
 
+// Path-level `ease` (SPEC §4): seconds of smooth acceleration at the start
+// (`in`) and smooth deceleration at the end (`out`) of every stretch of a
+// constant-speed path. 0 = none.
+struct Ease {
+  double in = 0.0, out = 0.0;
+};
+
 struct PathSpec {
   std::vector<Keyframe> keys;  // at least 2
   double fps = 30.0;
@@ -42,6 +54,8 @@ struct PathSpec {
   double duration = 0.0;       // loop only: the time at which key 0 recurs (> last key's t)
   OrientationMethod orientation = OrientationMethod::Squad;
   PositionMethod position = PositionMethod::Bezier;
+  Timing timing = Timing::Keys;
+  Ease ease;                   // constant-speed only
 };
 
 }  // namespace pathcast::path

@@ -97,11 +97,13 @@ OrientationCurve::OrientationCurve(OrientationMethod method, const std::vector<g
     const glm::dvec3& dir = glm::dot(s.log_q, s.log_q) > 0.0 ? s.log_q : s.log_ab;
     if (glm::dot(dir, dir) > 0.0) s.axis = glm::normalize(dir);
   }
+  if (method == OrientationMethod::C2Spline) c2_ = C2RotationSpline(keys_, times, held, loop);
 }
 
 glm::dquat OrientationCurve::eval(int seg, double h) const {
   const Segment& s = segments_[seg];
   if (s.held) return s.q0;
+  if (method_ == OrientationMethod::C2Spline) return c2_.eval(seg, h);
   const glm::dquat a = s.q0 * quat_exp(h * s.log_q);  // slerp(q_i, q_{i+1}, h)
   if (method_ == OrientationMethod::Slerp) return a;
   const glm::dquat b = s.a * quat_exp(h * s.log_ab);  // slerp(a_i, b_{i+1}, h)
@@ -110,10 +112,15 @@ glm::dquat OrientationCurve::eval(int seg, double h) const {
 }
 
 AngularMotion OrientationCurve::motion(int seg, double h) const {
+  // h(t0 + ε) = h + ε/Δ.
+  return motion(seg, Jet(h, 1.0 / segments_[seg].dt, 0.0, 0.0));
+}
+
+AngularMotion OrientationCurve::motion(int seg, const Jet& hj) const {
   const Segment& s = segments_[seg];
   if (s.held) return {};
-  // The same chain as eval(), on jets in t: h(t0 + ε) = h + ε/Δ.
-  const Jet hj(h, 1.0 / s.dt, 0.0, 0.0);
+  if (method_ == OrientationMethod::C2Spline) return c2_.motion(seg, hj);
+  // The same chain as eval(), on jets in t.
   const JetQuat a = s.q0 * jet_exp(hj * s.log_q);
   if (method_ == OrientationMethod::Slerp) return angular_motion(a);
   const JetQuat b = s.a * jet_exp(hj * s.log_ab);

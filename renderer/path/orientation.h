@@ -1,5 +1,6 @@
 // Orientation curves over keyed rotations (SPEC §4): piecewise slerp, squad
-// with time-aware control points and holds, and the lecture's squad-uniform.
+// with time-aware control points and holds, the lecture's squad-uniform, and
+// the C² rotation spline of c2_spline.h.
 // Everything but the final product chain is precomputed per segment.
 #pragma once
 
@@ -8,6 +9,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
+#include "path/c2_spline.h"
 #include "path/keyframes.h"
 #include "path/quaternion_jet.h"
 
@@ -28,6 +30,10 @@ class OrientationCurve {
   glm::dquat eval(int seg, double h) const;
   // Its exact time derivatives (world-frame ω, α, angular jerk) at h.
   AngularMotion motion(int seg, double h) const;
+  // The same along a re-timed parameter: `h` is h(t0 + ε) as a jet in the
+  // viewer's time (SPEC §4 constant-speed: the chain rule through τ(t)).
+  AngularMotion motion(int seg, const Jet& h) const;
+  double segment_duration(int seg) const { return segments_[seg].dt; }
 
   // Canonical key k, 0 ≤ k ≤ m; on a loop key m is q_0 in q_{n−1}'s hemisphere.
   const glm::dquat& key(int k) const { return keys_[k]; }
@@ -52,6 +58,7 @@ class OrientationCurve {
   std::vector<glm::dquat> keys_;
   std::vector<glm::dquat> incoming_;
   std::vector<Segment> segments_;
+  C2RotationSpline c2_;  // c2-spline only
 };
 
 }  // namespace pathcast::path

@@ -135,6 +135,18 @@ CurveDerivatives<V> KeyCurve<V>::derivatives(int seg, double h, double t) const 
   return r;
 }
 
+template <class V>
+V KeyCurve<V>::velocity(int seg, double h, double t) const {
+  if (method_ == PositionMethod::Lagrange) return barycentric_eval(nodes_, weights_, node_values_[1], t);
+  if (held_[seg]) return V(0.0);
+  const auto& c = controls_[seg];
+  const double inv = 1.0 / dt_[seg];
+  if (method_ == PositionMethod::Linear) return (c[3] - c[0]) * inv;
+  const V e0 = c[1] - c[0], e1 = c[2] - c[1], e2 = c[3] - c[2];
+  const double u = 1.0 - h;
+  return (3.0 * inv) * (u * u * e0 + 2.0 * h * u * e1 + h * h * e2);
+}
+
 template class KeyCurve<glm::dvec3>;
 template class KeyCurve<double>;
 

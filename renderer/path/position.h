@@ -38,6 +38,8 @@ class KeyCurve {
   // Segment seg at h = (t − t_seg)/Δ_seg (not clamped). Lagrange uses t.
   V eval(int seg, double h, double t) const;
   CurveDerivatives<V> derivatives(int seg, double h, double t) const;
+  // derivatives(seg, h, t).d1 alone (the arc-length integrand of SPEC §4 constant-speed timing).
+  V velocity(int seg, double h, double t) const;
 
   // Bézier control points of segment seg (linear/lagrange: the straight
   // segment's thirds), and whether it is a hold (P_{seg+1} == P_seg exactly).

@@ -112,6 +112,9 @@ TEST_P(EveryMethod, NegatingAnyKeyQuaternionChangesNothing) {
 }
 
 TEST_P(EveryMethod, TimeReversalTracesTheSameCurveBackwards) {
+  // c2-spline's segments live in the log chart of their start key, so the
+  // reversed keys give another (equally C²) curve: not this property.
+  if (om() == OrientationMethod::C2Spline) GTEST_SKIP() << "chart of the start key (c2_spline.h)";
   for (const PathSpec& s : paths(106)) {
     if (s.loop) continue;
     PathSpec r = s;

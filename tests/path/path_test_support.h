@@ -9,6 +9,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
+#include <gtest/gtest.h>
 
 #include "path/camera_path.h"
 #include "path/keyframes.h"
@@ -92,7 +93,7 @@ inline PathSpec random_path(std::mt19937_64& rng, OrientationMethod om, Position
 
 inline const std::vector<OrientationMethod>& all_orientation_methods() {
   static const std::vector<OrientationMethod> m{OrientationMethod::Slerp, OrientationMethod::Squad,
-                                                OrientationMethod::SquadUniform};
+                                                OrientationMethod::SquadUniform, OrientationMethod::C2Spline};
   return m;
 }
 
@@ -109,6 +110,29 @@ inline glm::dvec3 omega_one_sided(const CameraPath& path, double t, double delta
   const glm::dquat b = path.pose_at(t + delta).orientation;
   const glm::dquat r = in_hemisphere_of(b * glm::conjugate(a), glm::dquat(1, 0, 0, 0));
   return 2.0 * quat_log(r) / delta;
+}
+
+// Second-order convergence of an exact derivative against central
+// differences of its integral: the error at step δ/10 is below 1/20 of the
+// error at δ (1/100 in theory), or both are at rounding level. `value(t)`
+// and `rate(t)` are vectors; `d` is the step.
+template <class Value, class Rate>
+::testing::AssertionResult central_differences_converge(Value value, Rate rate, double t, double d,
+                                                        double floor = 1e-9) {
+  auto error = [&](double delta) {
+    return glm::length((value(t + delta) - value(t - delta)) / (2.0 * delta) - rate(t));
+  };
+  const double coarse = error(d), fine = error(d / 10.0);
+  const double scale = 1.0 + glm::length(rate(t));
+  if (fine <= floor * scale || fine <= coarse / 20.0) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "at t = " << t << ": error " << coarse << " at step " << d << ", "
+                                       << fine << " at step " << d / 10.0;
+}
+
+// The world-frame rotation vector from q(t) to q(t + δ): 2·log(q(t+δ)q(t)⁻¹),
+// as a "value" whose central differences approximate ω.
+inline glm::dvec3 rotation_between(const glm::dquat& a, const glm::dquat& b) {
+  return 2.0 * quat_log(in_hemisphere_of(b * glm::conjugate(a), glm::dquat(1, 0, 0, 0)));
 }
 
 }  // namespace pathcast::path::testing
