@@ -136,7 +136,7 @@ int run_sample(const SampleOptions& o) {
   if (!o.orientation.empty())
     orientation_flag =
         parse_method<path::OrientationMethod>("--orientation", o.orientation, path::parse_orientation_method,
-                                              {"slerp", "squad", "squad-uniform"}, "c2-spline");
+                                              {"slerp", "squad", "squad-uniform", "c2-spline"}, "");
   std::optional<path::PositionMethod> position_flag;
   if (!o.position.empty())
     position_flag = parse_method<path::PositionMethod>("--position", o.position, path::parse_position_method,
@@ -224,7 +224,7 @@ Command add_sample_command(CLI::App& cli) {
   o->fps_option->excludes(o->times_option);
   o->times_option->excludes(o->fps_option);
   sub->add_option("--orientation", o->orientation,
-                  "orientation interpolation: slerp, squad or squad-uniform (default: the file's)");
+                  "orientation interpolation: slerp, squad, squad-uniform or c2-spline (default: the file's)");
   sub->add_option("--position", o->position,
                   "position interpolation: linear, bezier or lagrange (default: the file's)");
   sub->add_option("--format", o->format, "output format: csv (default) or json")

@@ -12,7 +12,7 @@ namespace pathcast::app {
 
 namespace {
 
-constexpr std::array<std::string_view, 3> kOrientations = {"slerp", "squad", "squad-uniform"};
+constexpr std::array<std::string_view, 4> kOrientations = {"slerp", "squad", "squad-uniform", "c2-spline"};
 constexpr std::array<std::string_view, 3> kPositions = {"linear", "bezier", "lagrange"};
 constexpr std::array<std::string_view, 5> kIntegrators = {"shaded", "ao", "normals", "depth", "albedo"};
 
@@ -41,7 +41,7 @@ void add_image_options(CLI::App& cli, RenderOptions& o) {
   cli.add_option("--integrator", o.integrator,
                  "shaded, ao, normals, depth or albedo (default: the scene's render.integrator)");
   cli.add_option("--orientation", o.orientation,
-                 "orientation interpolation: slerp, squad or squad-uniform (default: the path file's)");
+                 "orientation interpolation: slerp, squad, squad-uniform or c2-spline (default: the path file's)");
   cli.add_option("--position", o.position,
                  "position interpolation: linear, bezier or lagrange (default: the path file's)");
 }
@@ -82,10 +82,6 @@ scene::RenderSettings apply_image_options(const RenderOptions& o, scene::RenderS
 std::optional<path::OrientationMethod> orientation_option(const RenderOptions& o) {
   if (o.orientation.empty()) return std::nullopt;
   if (auto m = path::parse_orientation_method(o.orientation)) return m;
-  if (o.orientation == "c2-spline")
-    throw_usage_error(
-        "--orientation: 'c2-spline' is not available yet in this version of pathcast; expected one of " +
-        io::join_names(kOrientations));
   bad_name("--orientation", o.orientation, kOrientations);
 }
 

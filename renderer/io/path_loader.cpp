@@ -25,9 +25,9 @@ constexpr std::array<std::string_view, 11> kKeyKeys = {"t",         "frame",    
                                                        "euler_deg", "fov_deg",  "handles"};
 constexpr std::array<std::string_view, 4> kOrientationForms = {"look_at", "quat_wxyz", "quat_xyzw",
                                                                "euler_deg"};
-constexpr std::array<std::string_view, 3> kOrientationNames = {"slerp", "squad", "squad-uniform"};
+constexpr std::array<std::string_view, 4> kOrientationNames = {"slerp", "squad", "squad-uniform", "c2-spline"};
 constexpr std::array<std::string_view, 3> kPositionNames = {"linear", "bezier", "lagrange"};
-constexpr std::array<std::string_view, 1> kTimingNames = {"keys"};
+constexpr std::array<std::string_view, 2> kTimingNames = {"keys", "constant-speed"};
 constexpr double kMinQuatNorm = 1e-6;  // SPEC §3
 constexpr int kLagrangeWarnKeys = 10;  // SPEC §3: Runge's phenomenon above this
 
@@ -233,10 +233,6 @@ Settings read_settings(const YamlMap& top) {
   } else if (s.spec.loop) {
     s.loop_node->fail("true needs 'duration:' (the time at which key 0 recurs)");
   }
-  if (top.has("ease"))
-    fail_at(
-        top.key_mark("ease"), "ease",
-        "only used with 'timing: constant-speed', which is not available yet in this version of pathcast");
 
   if (auto d = top.find("defaults")) {
     const YamlMap defaults(*d, {"fov_deg"});
@@ -244,22 +240,25 @@ Settings read_settings(const YamlMap& top) {
   }
   if (auto in = top.find("interpolation")) {
     const YamlMap interp(*in, {"orientation", "position", "timing"});
-    // SPEC §4 names c2-spline and constant-speed; they come with later issues.
-    auto not_yet = [](const YamlNode& n, std::string_view name, std::string_view instead) {
-      if (n.is_scalar() && n.yaml().Scalar() == name)
-        n.fail("'" + std::string(name) + "' is not available yet in this version of pathcast: expected " +
-               std::string(instead));
-    };
-    if (auto o = interp.find("orientation")) {
-      not_yet(*o, "c2-spline", "slerp, squad or squad-uniform");
+    if (auto o = interp.find("orientation"))
       s.spec.orientation = *path::parse_orientation_method(kOrientationNames[o->choice(kOrientationNames)]);
-    }
     if ((s.position_node = interp.find("position")))
       s.spec.position = *path::parse_position_method(kPositionNames[s.position_node->choice(kPositionNames)]);
-    if (auto t = interp.find("timing")) {
-      not_yet(*t, "constant-speed", "keys");
-      t->choice(kTimingNames);
-    }
+    if (auto t = interp.find("timing")) s.spec.timing = *path::parse_timing(kTimingNames[t->choice(kTimingNames)]);
+  }
+  // SPEC §4: ease shapes the speed of a constant-speed path at its stops.
+  if (auto e = top.find("ease")) {
+    if (s.spec.timing != path::Timing::ConstantSpeed)
+      fail_at(top.key_mark("ease"), "ease",
+              "only used with 'interpolation: {timing: constant-speed}', but this path's timing is 'keys'");
+    const YamlMap ease(*e, {"in", "out"});
+    auto seconds = [&](std::string_view name) {
+      const auto n = ease.find(name);
+      return n ? n->number([](double v) { return v >= 0.0 && v <= kMaxCoordinate; },
+                           "seconds of easing (a number from 0 to 1e9)")
+               : 0.0;
+    };
+    s.spec.ease = {seconds("in"), seconds("out")};
   }
   return s;
 }

@@ -131,8 +131,8 @@ const std::vector<BadCase> kCases = {
     {"missing_keys.yaml", 1, 1, {"missing required key 'keys'"}},
     {"missing_position.yaml", 6, 5, {"keys[1]", "missing required key 'position'"}},
     // Methods, loops and versions.
-    {"c2_spline.yaml", 2, 30, {"interpolation.orientation", "'c2-spline' is not available yet"}},
-    {"constant_speed.yaml", 4, 11, {"interpolation.timing", "'constant-speed' is not available yet"}},
+    {"ease_without_constant_speed.yaml", 2, 1, {"ease", "only used with", "timing is 'keys'"}},
+    {"ease_negative.yaml", 3, 12, {"ease.in", "from 0 to 1e9", "found '-1'"}},
     {"lagrange_loop.yaml", 5, 13, {"interpolation.position", "lagrange cannot close a loop"}},
     {"loop_without_duration.yaml", 2, 7, {"loop: true needs 'duration:'"}},
     {"loop_duration_too_short.yaml", 3, 11, {"duration", "after the last key's 1", "found 1"}},

@@ -249,7 +249,6 @@ TEST(SampleUsage, BadFlagsAreUsageErrors) {
       {{"sample", kOrbit, "--times", "1,x"}, "found 'x'"},
       {{"sample", kOrbit, "--times", "inf"}, "found 'inf'"},
       {{"sample", kOrbit, "--orientation", "sqaud"}, "found 'sqaud' (did you mean 'squad'?)"},
-      {{"sample", kOrbit, "--orientation", "c2-spline"}, "not available yet"},
       {{"sample", kOrbit, "--position", "cubic"}, "--position: expected one of linear, bezier, lagrange"},
       {{"sample", kLoop, "--position", "lagrange"}, "lagrange cannot close a loop"},
       {{"sample", kOrbit, "--format", "xml"}, "--format"},

@@ -1,0 +1,10 @@
+camera-path: 1
+interpolation: {timing: constant-speed}
+ease: {in: -1}
+keys:
+  - t: 0
+    position: [0, 0, 0]
+    look_at: [0, 0, -1]
+  - t: 1
+    position: [0, 0, 1]
+    look_at: [0, 0, -1]
