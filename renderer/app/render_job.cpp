@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <numeric>
 #include <set>
@@ -23,6 +24,27 @@ namespace pathcast::app {
 namespace fs = std::filesystem;
 
 namespace {
+
+// Motion blur: the open shutter is cut into this many equal parts, and the
+// camera pose at each part's centre is taken from the continuous path once
+// per frame; a sample's hashed time picks one (render/frame_renderer.h).
+constexpr int kShutterParts = 256;
+
+// SPEC §4: the shutter is open for `shutter` of the frame interval, centred
+// on the frame time. A loop's times wrap around its seam; an open path's are
+// clamped like pose_at.
+std::vector<path::Pose> shutter_poses(const path::CameraPath& camera, double frame_time, double shutter) {
+  std::vector<path::Pose> poses;
+  if (!(shutter > 0.0)) return poses;
+  const double open = shutter / camera.fps(), period = camera.end_time() - camera.start_time();
+  for (int b = 0; b < kShutterParts; ++b) {
+    double t = frame_time + ((b + 0.5) / kShutterParts - 0.5) * open;
+    if (camera.is_loop())
+      t = camera.start_time() + std::fmod(std::fmod(t - camera.start_time(), period) + period, period);
+    poses.push_back(camera.pose_at(t));
+  }
+  return poses;
+}
 
 // Frames in flight between the renderer and the writers: enough to keep
 // both busy, few enough that memory stays a handful of films.
@@ -123,7 +145,9 @@ JobResult render_frames(const render::EmbreeScene& scene, const RenderRequest& r
     const path::Pose pose = request.camera.pose_at(request.camera.frame_time(k));
     render::Film film;
     const auto frame_start = Clock::now();
-    render::render_frame(scene, pose, request.settings, k, film);
+    const std::vector<path::Pose> shutter =
+        shutter_poses(request.camera, request.camera.frame_time(k), request.settings.shutter);
+    render::render_frame(scene, pose, request.settings, k, film, {}, shutter);
     const double seconds = std::chrono::duration<double>(Clock::now() - frame_start).count();
     result.render_seconds += seconds;
     std::vector<output::OutputTarget> targets;

@@ -40,6 +40,9 @@ void add_image_options(CLI::App& cli, RenderOptions& o) {
   o.spp_opt = cli.add_option("--spp", o.spp, "samples per pixel (default: the scene's render.spp)");
   cli.add_option("--integrator", o.integrator,
                  "shaded, ao, normals, depth or albedo (default: the scene's render.integrator)");
+  o.shutter_opt = cli.add_option("--shutter", o.shutter,
+                                 "motion blur: fraction of the frame interval the shutter is open, 0 to 1, "
+                                 "centred on the frame time (default: the scene's render.shutter, 0 = none)");
   cli.add_option("--orientation", o.orientation,
                  "orientation interpolation: slerp, squad, squad-uniform or c2-spline (default: the path file's)");
   cli.add_option("--position", o.position,
@@ -71,6 +74,12 @@ scene::RenderSettings apply_image_options(const RenderOptions& o, scene::RenderS
     s.height = checked(o.height, 1, io::kMaxImageSide, "--height", "a height in pixels");
   if (o.spp_opt && o.spp_opt->count())
     s.spp = checked(o.spp, 1, io::kMaxSpp, "--spp", "a number of samples per pixel");
+  if (o.shutter_opt && o.shutter_opt->count()) {
+    if (!(o.shutter >= 0.0 && o.shutter <= 1.0))
+      throw_usage_error("--shutter: expected a fraction of the frame interval from 0 to 1, found " +
+                        std::to_string(o.shutter));
+    s.shutter = o.shutter;
+  }
   if (!o.integrator.empty()) {
     const auto integrator = scene::parse_integrator(o.integrator);
     if (!integrator) bad_name("--integrator", o.integrator, kIntegrators);

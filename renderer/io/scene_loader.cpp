@@ -92,15 +92,9 @@ void read_render(const YamlNode& node, scene::RenderSettings& r) {
     r.integrator = *scene::parse_integrator(kIntegratorNames[v->choice(kIntegratorNames)]);
   if (auto v = m.find("ao_samples"))
     r.ao_samples = read_int_in(*v, 0, kMaxAoSamples, "a number of occlusion rays per sample");
-  if (auto v = m.find("shutter")) {
+  if (auto v = m.find("shutter"))
     r.shutter = v->number([](double x) { return x >= 0.0 && x <= 1.0; },
                           "a fraction of the frame interval from 0 to 1");
-    // SPEC §4's motion blur comes with issue 8; until then say so rather
-    // than render something the file did not ask for.
-    if (r.shutter > 0.0)
-      v->fail("motion blur is not available yet in this version of pathcast: expected 0, found " +
-              num(r.shutter));
-  }
 }
 
 // `scale_node` is set to the `scale:` value when there is one.

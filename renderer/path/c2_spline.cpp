@@ -30,7 +30,7 @@ BodyRates body_rates(const glm::dvec3& L, const glm::dvec3& c1, const glm::dvec3
 
 // Quintic Hermite basis in monomial form: rows p0, v0, a0, p1, v1, a1.
 constexpr double kHermite[6][6] = {
-    {1, 0, 0, -10, 15, -6}, {0, 1, 0, -6, 8, -3},  {0, 0, 0.5, -1.5, 1.5, -0.5},
+    {1, 0, 0, -10, 15, -6}, {0, 1, 0, -6, 8, -3}, {0, 0, 0.5, -1.5, 1.5, -0.5},
     {0, 0, 0, 10, -15, 6},  {0, 0, 0, -4, 7, -3}, {0, 0, 0, 0.5, -1, 0.5},
 };
 
@@ -99,7 +99,8 @@ C2RotationSpline::C2RotationSpline(const std::vector<glm::dquat>& q, const std::
       alpha_[k] = (6.0 * secant[s] - 4.0 * omega_[k] - 2.0 * carry(step[s], omega_[next_key(k)])) / dt[s];
     else
       alpha_[k] =
-          (-6.0 * secant[p] + 2.0 * carry(glm::conjugate(step[p]), omega_[prev_key(k)]) + 4.0 * omega_[k]) / dt[p];
+          (-6.0 * secant[p] + 2.0 * carry(glm::conjugate(step[p]), omega_[prev_key(k)]) + 4.0 * omega_[k]) /
+          dt[p];
   }
 
   // Step 2: quintic Hermite segments in the chart of their start key.
@@ -127,8 +128,8 @@ C2RotationSpline::C2RotationSpline(const std::vector<glm::dquat>& q, const std::
     }
     const glm::dvec3 c2 = glm::inverse(m2) * (alpha_[b] - alpha0);
     // Hermite data per unit h: c' = Δ·dc/dt, c'' = Δ²·d²c/dt² (= 2Δ²·c2).
-    const std::array<glm::dvec3, 6> data = {glm::dvec3(0.0), 0.5 * d * omega_[a], 0.5 * d * d * alpha_[a],
-                                            L[i],            d * c1,              2.0 * d * d * c2};
+    const std::array<glm::dvec3, 6> data = {
+        glm::dvec3(0.0), 0.5 * d * omega_[a], 0.5 * d * d * alpha_[a], L[i], d * c1, 2.0 * d * d * c2};
     for (int k = 0; k < 6; ++k) {
       seg.c[k] = glm::dvec3(0.0);
       for (int r = 0; r < 6; ++r) seg.c[k] += kHermite[r][k] * data[r];

@@ -35,10 +35,9 @@
 #pragma once
 
 #include <array>
-#include <vector>
-
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "path/jet.h"
 #include "path/quaternion_jet.h"

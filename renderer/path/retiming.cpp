@@ -10,11 +10,11 @@ namespace pathcast::path {
 
 namespace {
 
-constexpr int kPoints = 8;           // Gauss–Legendre nodes per part
+constexpr int kPoints = 8;  // Gauss–Legendre nodes per part
 constexpr int kMinParts = 8, kMaxParts = 1024;
-constexpr double kTableTolerance = 1e-13;   // relative, between a table and the doubled one
-constexpr double kSolveTolerance = 1e-12;   // of the segment length
-constexpr double kStillSpeed = 1e-9;        // of the segment's mean speed: u = 0 (see keyed_time_jet)
+constexpr double kTableTolerance = 1e-13;  // relative, between a table and the doubled one
+constexpr double kSolveTolerance = 1e-12;  // of the segment length
+constexpr double kStillSpeed = 1e-9;       // of the segment's mean speed: u = 0 (see keyed_time_jet)
 
 const GaussLegendre& rule() {
   static const GaussLegendre r(kPoints);
@@ -49,7 +49,8 @@ double bracketed_newton(F f_df, double lo, double hi, double x, double tolerance
 Retiming::Retiming(const KeyCurve<glm::dvec3>& position, const std::vector<double>& times, bool loop,
                    Ease ease) {
   const int m = position.segment_count();
-  if (static_cast<int>(times.size()) != m + 1) throw std::invalid_argument("Retiming: one time per segment end");
+  if (static_cast<int>(times.size()) != m + 1)
+    throw std::invalid_argument("Retiming: one time per segment end");
   segments_.resize(m);
   for (int i = 0; i < m; ++i) {
     Segment& s = segments_[i];
@@ -93,7 +94,8 @@ Retiming::Retiming(const KeyCurve<glm::dvec3>& position, const std::vector<doubl
       st.length += segments_[k].cum.back();
     }
     const bool stop_before = loop ? position.held(i > 0 ? i - 1 : m - 1) : (i == 0 || position.held(i - 1));
-    const bool stop_after = loop ? position.held(last + 1 < m ? last + 1 : 0) : (last == m - 1 || position.held(last + 1));
+    const bool stop_after =
+        loop ? position.held(last + 1 < m ? last + 1 : 0) : (last == m - 1 || position.held(last + 1));
     st.ease_in = stop_before ? std::max(ease.in, 0.0) : 0.0;
     st.ease_out = stop_after ? std::max(ease.out, 0.0) : 0.0;
     const double span = st.end - st.start;
@@ -190,11 +192,13 @@ double Retiming::solve_tau(const KeyCurve<glm::dvec3>& position, int seg, double
     }
     return tau;
   }
-  const int j = std::clamp(static_cast<int>(std::upper_bound(g.cum.begin(), g.cum.end(), s) - g.cum.begin()) - 1,
-                           0, parts - 1);
+  const int j = std::clamp(
+      static_cast<int>(std::upper_bound(g.cum.begin(), g.cum.end(), s) - g.cum.begin()) - 1, 0, parts - 1);
   const double lo = boundary(j), hi = boundary(j + 1);
   const double guess = lo + (hi - lo) * (s - g.cum[j]) / (g.cum[j + 1] - g.cum[j]);
-  auto f = [&](double tau) { return std::pair{length_in_part(position, seg, j, tau) - s, speed(position, seg, tau)}; };
+  auto f = [&](double tau) {
+    return std::pair{length_in_part(position, seg, j, tau) - s, speed(position, seg, tau)};
+  };
   return bracketed_newton(f, lo, hi, guess, tolerance);
 }
 

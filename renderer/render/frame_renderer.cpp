@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <string>
+#include <vector>
 
 #include "render/tile_kernel.h"
 
@@ -106,7 +107,8 @@ std::string_view to_string(Kernel kernel) {
 }
 
 void render_frame(const EmbreeScene& scene, const path::Pose& pose, const scene::RenderSettings& settings,
-                  int frame_number, Film& film, const FrameOptions& options) {
+                  int frame_number, Film& film, const FrameOptions& options,
+                  std::span<const path::Pose> shutter_poses) {
   check(settings.width >= 1 && settings.height >= 1, "image size must be at least 1×1");
   check(settings.spp >= 1, "spp must be at least 1");
   check(settings.ao_samples >= 0, "ao_samples must not be negative");
@@ -125,7 +127,16 @@ void render_frame(const EmbreeScene& scene, const path::Pose& pose, const scene:
                  frame_number,
                  static_cast<float>(scene.extent()),
                  static_cast<float>(10.0 / scene.extent()),
-                 &film};
+                 &film,
+                 nullptr,
+                 0};
+  std::vector<PinholeCamera::Basis> shutter_cameras;
+  for (const path::Pose& p : shutter_poses)
+    shutter_cameras.push_back(PinholeCamera(p, settings.width, settings.height).basis());
+  if (!shutter_cameras.empty()) {
+    c.shutter_cameras = shutter_cameras.data();
+    c.shutter_bins = static_cast<int>(shutter_cameras.size());
+  }
 
   const PartFunction render_part = part_function(options.kernel);
   const int tile = options.tile_size;

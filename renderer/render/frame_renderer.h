@@ -13,6 +13,7 @@
 // any thread count, tile size, tile order or subset of frames.
 #pragma once
 
+#include <span>
 #include <string_view>
 
 #include "path/camera_path.h"
@@ -43,10 +44,16 @@ struct FrameOptions {
 // - Z, N, albedo: from the pixel-centre ray (cast in addition when spp > 1);
 //   Z = depth along the view axis (+inf on a miss), N = unit world normal
 //   facing the camera, albedo = linear RGB; N and albedo are 0 on a miss.
-// settings.shutter is not used here: the caller passes the pose of the instant.
+// Motion blur (SPEC §4): `shutter_poses`, when not empty, are the camera
+// poses at the centres of equal parts of the open shutter (in time order);
+// each beauty sample takes one of them, picked by a hash of (frame, pixel,
+// sample) — with spp = 1 through the pixel centre. Z, N, albedo still come
+// from `pose`, the frame time's. A still camera renders the same image with
+// or without them. settings.shutter itself is not read here.
 // Invalid settings (size < 1, spp < 1, ao_samples < 0) are Error(Internal):
 // the loaders must have rejected them.
 void render_frame(const EmbreeScene& scene, const path::Pose& pose, const scene::RenderSettings& settings,
-                  int frame_number, Film& film, const FrameOptions& options = {});
+                  int frame_number, Film& film, const FrameOptions& options = {},
+                  std::span<const path::Pose> shutter_poses = {});
 
 }  // namespace pathcast::render

@@ -64,18 +64,21 @@ inline void fill_constant_fields(RTCRay16& ray) {
 // and describes what they hit. With `origins`, also the start points of
 // secondary rays, moved off the surface along the facing normal by an amount
 // that scales with the scene size `extent` and the hit's distance from the
-// world origin (float spacing grows with both).
-inline void trace_primary(RTCScene scene, const PinholeCamera::Basis& cam,
-                          const EmbreeScene::AlbedoTable& albedo, float extent, const Mask& active,
-                          const Points& points, bool origins, Surface& s) {
+// world origin (float spacing grows with both). `lane_camera(j)` is lane j's
+// camera: one for the packet, or one per lane under motion blur.
+template <class LaneCamera>
+inline void trace_primary_with(RTCScene scene, LaneCamera lane_camera, const EmbreeScene::AlbedoTable& albedo,
+                               float extent, const Mask& active, const Points& points, bool origins,
+                               Surface& s) {
   alignas(64) RTCRayHit16 rh;
   alignas(64) float inv_length[kLanes];
-  const float ox = cam.origin[0], oy = cam.origin[1], oz = cam.origin[2];
-  const float rx = cam.right[0], ry = cam.right[1], rz = cam.right[2];
-  const float ux = cam.up[0], uy = cam.up[1], uz = cam.up[2];
-  const float fwx = cam.forward[0], fwy = cam.forward[1], fwz = cam.forward[2];
-  const float tw = cam.two_over_width, th = cam.two_over_height;
   for (int j = 0; j < kLanes; ++j) {
+    const PinholeCamera::Basis& cam = lane_camera(j);
+    const float ox = cam.origin[0], oy = cam.origin[1], oz = cam.origin[2];
+    const float rx = cam.right[0], ry = cam.right[1], rz = cam.right[2];
+    const float ux = cam.up[0], uy = cam.up[1], uz = cam.up[2];
+    const float fwx = cam.forward[0], fwy = cam.forward[1], fwz = cam.forward[2];
+    const float tw = cam.two_over_width, th = cam.two_over_height;
     const float fx = points.sx[j] * tw - 1.0f;
     const float fy = 1.0f - points.sy[j] * th;
     const float dx = fx * rx + fy * ux + fwx;
@@ -119,11 +122,20 @@ inline void trace_primary(RTCScene scene, const PinholeCamera::Basis& cam,
   if (!origins) return;
   constexpr float kOffsetScale = 2e-5f;
   for (int j = 0; j < kLanes; ++j) {
+    const float* o = lane_camera(j).origin;
     const float t = s.hit.lane[j] ? rh.ray.tfar[j] : 0.0f;
-    const float px = ox + t * rh.ray.dir_x[j], py = oy + t * rh.ray.dir_y[j], pz = oz + t * rh.ray.dir_z[j];
+    const float px = o[0] + t * rh.ray.dir_x[j], py = o[1] + t * rh.ray.dir_y[j], pz = o[2] + t * rh.ray.dir_z[j];
     const float eps = kOffsetScale * (extent + std::max(std::abs(px), std::max(std::abs(py), std::abs(pz))));
     s.ox[j] = px + eps * s.nx[j], s.oy[j] = py + eps * s.ny[j], s.oz[j] = pz + eps * s.nz[j];
   }
+}
+
+// One camera for the whole packet (the pinhole instant).
+inline void trace_primary(RTCScene scene, const PinholeCamera::Basis& cam,
+                          const EmbreeScene::AlbedoTable& albedo, float extent, const Mask& active,
+                          const Points& points, bool origins, Surface& s) {
+  trace_primary_with(
+      scene, [&cam](int) -> const PinholeCamera::Basis& { return cam; }, albedo, extent, active, points, origins, s);
 }
 
 // Occlusion rays from the surface origins of the active lanes along `dir`;

@@ -19,7 +19,7 @@ using packet::Surface;
 
 // Random dimensions of a pixel (SPEC §6): 0/1 scramble the pixel-sample
 // sequence, 2/3 the sky-occlusion directions of each beauty sample.
-enum Dimension : int { kPixelX = 0, kPixelY = 1, kSkyU = 2, kSkyV = 3 };
+enum Dimension : int { kPixelX = 0, kPixelY = 1, kSkyU = 2, kSkyV = 3, kShutter = 4 };
 
 struct FrameContext {
   RTCScene scene;
@@ -33,6 +33,11 @@ struct FrameContext {
   float extent;
   float depth_scale;  // depth ramp: grey = 1 / (1 + Z·depth_scale)
   Film* film;
+  // Motion blur (SPEC §4): the cameras at the centres of `shutter_bins`
+  // equal parts of the open shutter; a beauty sample takes the one its
+  // hash (dimension kShutter) picks. None (0): every sample sees `camera`.
+  const PinholeCamera::Basis* shutter_cameras;
+  int shutter_bins;
 };
 
 // Beauty of a packet's pixels: one sample, or the sum of several.

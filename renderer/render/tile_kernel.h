@@ -125,14 +125,16 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
     centre.sy[j] = static_cast<float>(lane_y(by, j)) + 0.5f;
   }
   const bool origins = casts_secondary_rays(c.integrator);
+  const bool moving = c.shutter_bins > 0;  // motion blur: every beauty sample has its own camera
   Surface surface;
   Beauty beauty{};  // shade_sample sets every lane, but GCC cannot see it through the integrator switch
   // The pixel-centre ray gives Z, N and albedo (SPEC §7); with spp = 1 it is
-  // also the one beauty sample, otherwise it is cast in addition.
-  packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, centre, origins && c.spp == 1,
-                        surface);
+  // also the one beauty sample (unless under motion blur), otherwise it is
+  // cast in addition.
+  packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, centre,
+                        origins && c.spp == 1 && !moving, surface);
   write_aovs(surface, stage, sx, sy);
-  if (c.spp == 1) {
+  if (c.spp == 1 && !moving) {
     shade_sample(c, surface, bx, by, 0, beauty);
   } else {
     alignas(64) std::uint32_t shift_x[kLanes], shift_y[kLanes];
@@ -141,15 +143,30 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
       shift_y[j] = random_bits(c.frame, lane_x(bx, j), lane_y(by, j), 0, kPixelY);
     }
     for (int sample = 0; sample < c.spp; ++sample) {
-      // Sample `sample` of the pixel's digitally shifted (0,2)-sequence.
+      // Sample `sample` of the pixel's digitally shifted (0,2)-sequence (the
+      // pixel centre when spp = 1, as without blur).
       const std::uint32_t ux = van_der_corput(static_cast<std::uint32_t>(sample));
       const std::uint32_t uy = sobol2(static_cast<std::uint32_t>(sample));
-      Points points;
-      for (int j = 0; j < kLanes; ++j) {
-        points.sx[j] = static_cast<float>(lane_x(bx, j)) + unit_float(ux ^ shift_x[j]);
-        points.sy[j] = static_cast<float>(lane_y(by, j)) + unit_float(uy ^ shift_y[j]);
+      Points points = centre;
+      if (c.spp > 1)
+        for (int j = 0; j < kLanes; ++j) {
+          points.sx[j] = static_cast<float>(lane_x(bx, j)) + unit_float(ux ^ shift_x[j]);
+          points.sy[j] = static_cast<float>(lane_y(by, j)) + unit_float(uy ^ shift_y[j]);
+        }
+      if (moving) {
+        // The sample's time: a hash of (frame, pixel, sample) picks one of
+        // the shutter's cameras (SPEC §4: its own time, its own pose).
+        const PinholeCamera::Basis* lane_camera[kLanes];
+        for (int j = 0; j < kLanes; ++j) {
+          const std::uint64_t u = random_bits(c.frame, lane_x(bx, j), lane_y(by, j), sample, kShutter);
+          lane_camera[j] = &c.shutter_cameras[(u * static_cast<std::uint64_t>(c.shutter_bins)) >> 32];
+        }
+        packet::trace_primary_with(
+            c.scene, [&lane_camera](int j) -> const PinholeCamera::Basis& { return *lane_camera[j]; }, c.albedo,
+            c.extent, inside, points, origins, surface);
+      } else {
+        packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, points, origins, surface);
       }
-      packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, points, origins, surface);
       if (sample == 0) {
         shade_sample(c, surface, bx, by, sample, beauty);
       } else {

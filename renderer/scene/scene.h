@@ -42,7 +42,7 @@ struct RenderSettings {
   int spp = 1;  // beauty samples per pixel
   Integrator integrator = Integrator::Shaded;
   int ao_samples = 4;    // sky-occlusion rays per beauty sample (shaded, ao)
-  double shutter = 0.0;  // seconds the shutter is open; 0 = a pinhole instant
+  double shutter = 0.0;  // fraction of the frame interval the shutter is open (SPEC §4); 0 = an instant
 };
 
 // Object -> world: p_world = translate + R·(scale·p), R = Rz(z)·Ry(y)·Rx(x)

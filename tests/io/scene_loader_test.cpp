@@ -203,7 +203,7 @@ const Bad kBad[] = {
     {"scene: 1\nrender: {integrator: shadd}\n", "2:22", {"render.integrator", "did you mean 'shaded'"}},
     {"scene: 1\nrender: {ao_samples: -1}\n", "2:22", {"render.ao_samples", "from 0 to 1024", "'-1'"}},
     {"scene: 1\nrender: {shutter: 1.5}\n", "2:19", {"render.shutter", "from 0 to 1", "'1.5'"}},
-    {"scene: 1\nrender: {shutter: 0.5}\n", "2:19", {"render.shutter", "motion blur is not available yet"}},
+    {"scene: 1\nrender: {shutter: -0.5}\n", "2:19", {"render.shutter", "from 0 to 1", "'-0.5'"}},
     {"scene: 1\nobjects: {sphere: {radius: 1}}\n", "2:10", {"objects", "a list of objects", "a map"}},
     {"scene: 1\nobjects:\n  - sphere\n", "3:5", {"objects[0]", "expected a map"}},
     {"scene: 1\nobjects:\n  - color: [1, 1, 1]\n",

@@ -60,7 +60,8 @@ TEST(C2Spline, DerivativesMatchDifferencesOfItsOwnPoses) {
     EXPECT_TRUE(central_differences_converge(W, Al, t, 1e-2));
     EXPECT_TRUE(central_differences_converge(Al, Aj, t, 1e-2, 1e-7));
     const double d = 1e-4;
-    const glm::dvec3 w = rotation_between(path.pose_at(t - d).orientation, path.pose_at(t + d).orientation) / (2 * d);
+    const glm::dvec3 w =
+        rotation_between(path.pose_at(t - d).orientation, path.pose_at(t + d).orientation) / (2 * d);
     EXPECT_LT(glm::length(w - W(t)), 1e-6 * (1.0 + glm::length(W(t))));
   }
 }
@@ -75,47 +76,64 @@ TEST(C2Spline, TwoKeysTurnAtConstantRateLikeSlerp) {
   }
 }
 
-TEST(C2Spline, HoldIsStillArrivesAndLeavesAtRestWithoutSwinging) {
-  // Keys A, B, B, C: the camera turns to B, holds, turns on.
-  PathSpec s;
-  const std::vector<glm::dquat> q = {axis_angle({0, 1, 0}, 0.0), axis_angle({0, 1, 0}, 1.2),
-                                     axis_angle({0, 1, 0}, 1.2), axis_angle({1, 1, 0}, 0.4) * axis_angle({0, 1, 0}, 1.2)};
-  const std::vector<double> t = {0.0, 1.0, 2.5, 3.0};
-  for (int i = 0; i < 4; ++i) {
-    Keyframe k;
-    k.t = t[i];
-    k.position = {static_cast<double>(i), 0.0, 0.0};
-    k.orientation = q[i];
-    s.keys.push_back(k);
-  }
-  s.orientation = OrientationMethod::C2Spline;
-  const CameraPath path(s);
-  for (double x : {1.0, 1.3, 2.0, 2.5}) EXPECT_TRUE(same_rotation_exactly(path.pose_at(x).orientation, q[1])) << x;
-  for (double x : {1.0, 1.3, 2.0}) EXPECT_EQ(glm::length(path.motion_at(x, Side::Right).omega), 0.0) << x;
-  for (double x : {1.0, 2.5})
-    for (Side side : {Side::Left, Side::Right}) {
-      EXPECT_LT(glm::length(path.motion_at(x, side).omega), 1e-12) << x;
-      EXPECT_LT(glm::length(path.motion_at(x, side).alpha), 1e-9) << x;
+// Holds (SPEC §4) for squad and c2-spline alike, and for the bezier position.
+TEST(Holds, StillArriveAndLeaveAtRestWithoutSwingingForSquadAndC2Spline) {
+  for (OrientationMethod om : {OrientationMethod::Squad, OrientationMethod::C2Spline}) {
+    // Keys A, B, B, C: the camera turns to B, holds, turns on.
+    PathSpec s;
+    const std::vector<glm::dquat> q = {axis_angle({0, 1, 0}, 0.0), axis_angle({0, 1, 0}, 1.2),
+                                       axis_angle({0, 1, 0}, 1.2),
+                                       axis_angle({1, 1, 0}, 0.4) * axis_angle({0, 1, 0}, 1.2)};
+    const std::vector<double> t = {0.0, 1.0, 2.5, 3.0};
+    for (int i = 0; i < 4; ++i) {
+      Keyframe k;
+      k.t = t[i];
+      k.position = {static_cast<double>(i), 0.0, 0.0};
+      k.orientation = q[i];
+      s.keys.push_back(k);
     }
-  // No swing: on the way in the angle to B only shrinks, on the way out it only grows.
-  double previous = 1e9;
-  for (int i = 0; i <= 200; ++i) {
-    const double angle = rotation_angle_between(path.pose_at(1.0 * i / 200).orientation, q[1]);
-    EXPECT_LE(angle, previous + 1e-13) << i;
-    previous = angle;
-  }
-  previous = -1.0;
-  for (int i = 0; i <= 200; ++i) {
-    const double angle = rotation_angle_between(path.pose_at(2.5 + 0.5 * i / 200).orientation, q[1]);
-    EXPECT_GE(angle, previous - 1e-13) << i;
-    previous = angle;
+    s.keys[2].position = s.keys[1].position;  // a position hold too
+    s.orientation = om;
+    const CameraPath path(s);
+    for (double x : {1.0, 1.3, 2.0, 2.5})
+      EXPECT_TRUE(same_rotation_exactly(path.pose_at(x).orientation, q[1])) << x;
+    for (double x : {1.0, 1.3, 2.0}) EXPECT_EQ(glm::length(path.motion_at(x, Side::Right).omega), 0.0) << x;
+    for (double x : {1.0, 2.5})
+      for (Side side : {Side::Left, Side::Right}) {
+        EXPECT_LT(glm::length(path.motion_at(x, side).omega), 1e-12) << x;
+        if (om == OrientationMethod::C2Spline) {
+          EXPECT_LT(glm::length(path.motion_at(x, side).alpha), 1e-9) << x;
+        }
+      }
+    // No swing: on the way in the angle to B only shrinks, on the way out it only grows.
+    double previous = 1e9;
+    for (int i = 0; i <= 200; ++i) {
+      const double angle = rotation_angle_between(path.pose_at(1.0 * i / 200).orientation, q[1]);
+      EXPECT_LE(angle, previous + 1e-13) << i;
+      previous = angle;
+    }
+    previous = -1.0;
+    for (int i = 0; i <= 200; ++i) {
+      const double angle = rotation_angle_between(path.pose_at(2.5 + 0.5 * i / 200).orientation, q[1]);
+      EXPECT_GE(angle, previous - 1e-13) << i;
+      previous = angle;
+    }
+    // The position arrives and leaves at rest, approaching the held point monotonically.
+    double far = 1e9;
+    for (int i = 0; i <= 200; ++i) {
+      const double d = glm::length(path.pose_at(1.0 * i / 200).position - s.keys[1].position);
+      EXPECT_LE(d, far + 1e-13) << i;
+      far = d;
+    }
+    EXPECT_LT(glm::length(path.motion_at(1.0, Side::Left).velocity), 1e-14);
   }
 }
 
 TEST(C2Spline, LoopIsC2ThroughTheSeam) {
   for (std::uint64_t seed : {7u, 8u}) {
     const CameraPath path(random_spec(seed, OrientationMethod::C2Spline, true, 5));
-    const Motion l = path.motion_at(path.end_time(), Side::Left), r = path.motion_at(path.start_time(), Side::Right);
+    const Motion l = path.motion_at(path.end_time(), Side::Left),
+                 r = path.motion_at(path.start_time(), Side::Right);
     const double scale = 1.0 + glm::length(r.alpha);
     EXPECT_LT(glm::length(l.omega - r.omega), 1e-9 * scale);
     EXPECT_LT(glm::length(l.alpha - r.alpha), 1e-8 * scale);

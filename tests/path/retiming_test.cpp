@@ -1,11 +1,12 @@
 // `timing: constant-speed` and `ease` (SPEC §4): arc length against closed
 // forms, constant speed, key poses in order, holds keeping their keyed time,
 // and exact derivatives through the re-timing map checked by convergence.
+#include "path/retiming.h"
+
 #include <gtest/gtest.h>
 
 #include "path/camera_path.h"
 #include "path/metrics.h"
-#include "path/retiming.h"
 #include "path_test_support.h"
 
 using namespace pathcast::path;
@@ -47,7 +48,8 @@ TEST(ArcLength, CollinearBezierIsTheDistanceTravelled) {
   const KeyCurve<glm::dvec3> curve(PositionMethod::Bezier, p, t, false);
   const Retiming r(curve, t, false, {});
   for (int seg = 0; seg < 3; ++seg) {
-    EXPECT_NEAR(r.segment_length(seg), glm::length(p[seg + 1] - p[seg]), 1e-12 * glm::length(p[seg + 1] - p[seg]));
+    EXPECT_NEAR(r.segment_length(seg), glm::length(p[seg + 1] - p[seg]),
+                1e-12 * glm::length(p[seg + 1] - p[seg]));
     for (double h : {0.1, 0.37, 0.5, 0.93}) {
       const double tau = t[seg] + h * (t[seg + 1] - t[seg]);
       const double exact = glm::length(curve.eval(seg, h, tau) - p[seg]);
@@ -66,7 +68,9 @@ TEST(ArcLength, QuarterCircleBezierConvergesToIndependentQuadrature) {
   for (int seg = 0; seg < 2; ++seg) {
     const double fine = rule.integrate(
         t[seg], t[seg + 1],
-        [&](double tau) { return glm::length(curve.velocity(seg, (tau - t[seg]) / (t[seg + 1] - t[seg]), tau)); },
+        [&](double tau) {
+          return glm::length(curve.velocity(seg, (tau - t[seg]) / (t[seg + 1] - t[seg]), tau));
+        },
         400);
     EXPECT_NEAR(r.segment_length(seg), fine, 1e-9 * fine);
   }
@@ -96,7 +100,8 @@ TEST(ConstantSpeed, KeysAreReachedInOrderAndTheEndsKeepTheirTimes) {
     RandomPathOptions o;
     o.keys = 2 + trial;
     o.loop = trial % 2 == 1;
-    const PathSpec spec = constant_speed(random_path(rng, OrientationMethod::Squad, PositionMethod::Bezier, o));
+    const PathSpec spec =
+        constant_speed(random_path(rng, OrientationMethod::Squad, PositionMethod::Bezier, o));
     const CameraPath path(spec);
     EXPECT_EQ(path.start_time(), spec.keys.front().t);
     EXPECT_EQ(path.end_time(), spec.loop ? spec.duration : spec.keys.back().t);
@@ -118,14 +123,16 @@ TEST(ConstantSpeed, DerivativesComposeThroughTheRetimingMap) {
   for (bool ease : {false, true}) {
     RandomPathOptions o;
     o.keys = 5;
-    const CameraPath path(constant_speed(random_path(rng, OrientationMethod::C2Spline, PositionMethod::Bezier, o),
-                                         ease ? Ease{0.8, 0.6} : Ease{}));
+    const CameraPath path(
+        constant_speed(random_path(rng, OrientationMethod::C2Spline, PositionMethod::Bezier, o),
+                       ease ? Ease{0.8, 0.6} : Ease{}));
     const double duration = path.end_time() - path.start_time();
     for (int i = 1; i < 40; ++i) {
       const double t = path.start_time() + duration * (i + 0.31) / 41.0;
       // Bézier acceleration jumps at keys: differences must not straddle one.
       bool near_key = false;
-      for (int k = 0; k <= path.segment_count(); ++k) near_key = near_key || std::abs(t - path.key_time(k)) < 0.03;
+      for (int k = 0; k <= path.segment_count(); ++k)
+        near_key = near_key || std::abs(t - path.key_time(k)) < 0.03;
       if (near_key) continue;
       auto P = [&](double x) { return path.pose_at(x).position; };
       auto V = [&](double x) { return path.motion_at(x).velocity; };
@@ -141,9 +148,9 @@ TEST(ConstantSpeed, DerivativesComposeThroughTheRetimingMap) {
       EXPECT_TRUE(central_differences_converge(Al, Aj, t, 1e-2, 1e-7));
       // ω from the poses themselves: 2·log(q(t+δ)q(t−δ)⁻¹)/2δ → ω(t).
       auto omega_error = [&](double d) {
-        return glm::length(rotation_between(path.pose_at(t - d).orientation, path.pose_at(t + d).orientation) /
-                               (2.0 * d) -
-                           W(t));
+        return glm::length(
+            rotation_between(path.pose_at(t - d).orientation, path.pose_at(t + d).orientation) / (2.0 * d) -
+            W(t));
       };
       const double coarse = omega_error(1e-2), fine = omega_error(1e-3);
       EXPECT_TRUE(fine < coarse / 20.0 || fine < 1e-9 * (1.0 + glm::length(W(t)))) << coarse << " " << fine;
@@ -164,9 +171,11 @@ TEST(ConstantSpeed, AHoldKeepsItsKeyedTimeAndEachStretchItsOwnSpeed) {
   const CameraPath keyed(path_with_hold());
   const GaussLegendre rule(16);
   auto length = [&](double a, double b) {
-    return rule.integrate(a, b, [&](double t) { return glm::length(keyed.motion_at(t).velocity); }, 64);
+    return rule.integrate(
+        a, b, [&](double t) { return glm::length(keyed.motion_at(t).velocity); }, 64);
   };
-  const double v1 = (length(0.0, 0.7) + length(0.7, 2.5)) / 2.5, v2 = (length(3.5, 4.0) + length(4.0, 6.0)) / 2.5;
+  const double v1 = (length(0.0, 0.7) + length(0.7, 2.5)) / 2.5,
+               v2 = (length(3.5, 4.0) + length(4.0, 6.0)) / 2.5;
   EXPECT_NEAR(speed_at(path, 1.0), v1, 1e-9 * v1);
   EXPECT_NEAR(speed_at(path, 5.0), v2, 1e-9 * v2);
 }
@@ -214,8 +223,10 @@ TEST(ConstantSpeed, LoopWithoutHoldsIsOneStretchAndC1ThroughTheSeam) {
   RandomPathOptions o;
   o.loop = true;
   o.keys = 4;
-  const CameraPath path(constant_speed(random_path(rng, OrientationMethod::C2Spline, PositionMethod::Bezier, o)));
-  const Motion left = path.motion_at(path.end_time(), Side::Left), right = path.motion_at(path.start_time(), Side::Right);
+  const CameraPath path(
+      constant_speed(random_path(rng, OrientationMethod::C2Spline, PositionMethod::Bezier, o)));
+  const Motion left = path.motion_at(path.end_time(), Side::Left),
+               right = path.motion_at(path.start_time(), Side::Right);
   EXPECT_LT(glm::length(left.velocity - right.velocity), 1e-8 * glm::length(right.velocity));
   EXPECT_LT(glm::length(left.omega - right.omega), 1e-8 * (1.0 + glm::length(right.omega)));
 }

@@ -1,0 +1,96 @@
+// Camera motion blur (SPEC §4): a still camera renders the same image with
+// or without a shutter; a camera turning about +Y smears a sphere sideways
+// by the angle it turns while the shutter is open, and not vertically.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "render_helpers.h"
+
+namespace pathcast::render {
+namespace {
+
+constexpr int kW = 64, kH = 48;
+constexpr double kFov = 50.0, kDistance = 6.0, kRadius = 1.0;
+
+EmbreeScene sphere_scene() {
+  scene::SceneGeometry g;
+  g.spheres.push_back({"ball", {0, 0, -kDistance}, kRadius, {0.9, 0.3, 0.2}});
+  return EmbreeScene(g, {}, {});
+}
+
+path::Pose turned(double angle) {
+  return testing::pose_at({0, 0, 0}, {std::cos(angle / 2), 0, std::sin(angle / 2), 0}, kFov);
+}
+
+// Poses at the centres of `parts` equal parts of a shutter over which the
+// camera turns from −turn/2 to +turn/2.
+std::vector<path::Pose> shutter(double turn, int parts = 256) {
+  std::vector<path::Pose> poses;
+  for (int b = 0; b < parts; ++b) poses.push_back(turned(((b + 0.5) / parts - 0.5) * turn));
+  return poses;
+}
+
+float coverage(const Film& f, int x, int y) { return f.rgba[4 * f.index(x, y) + 3]; }
+
+// Pixels of a row (or column) that the sphere covers only part of the time.
+int partial(const Film& f, bool row) {
+  int count = 0;
+  for (int i = 0; i < (row ? kW : kH); ++i) {
+    const float a = row ? coverage(f, i, kH / 2) : coverage(f, kW / 2, i);
+    count += a > 0.05f && a < 0.95f;
+  }
+  return count;
+}
+
+}  // namespace
+
+TEST(MotionBlur, StillCameraGivesTheSameImageAsNoBlur) {
+  const EmbreeScene scene = sphere_scene();
+  for (int spp : {1, 4}) {
+    const auto settings = testing::settings(kW, kH, scene::Integrator::Shaded, spp, 2);
+    Film sharp, blurred;
+    render_frame(scene, turned(0.3), settings, 7, sharp);
+    const std::vector<path::Pose> still(64, turned(0.3));
+    render_frame(scene, turned(0.3), settings, 7, blurred, {}, still);
+    EXPECT_EQ(sharp.rgba, blurred.rgba) << spp;
+    EXPECT_EQ(sharp.depth, blurred.depth) << spp;
+    EXPECT_EQ(sharp.normal, blurred.normal) << spp;
+  }
+}
+
+TEST(MotionBlur, TurningCameraSmearsSidewaysByTheAngleTurned) {
+  const EmbreeScene scene = sphere_scene();
+  const auto settings = testing::settings(kW, kH, scene::Integrator::Albedo, 64);
+  // Pixels per radian at the silhouette's edge (angle φ off axis): the
+  // image x of a direction is (H/2)·tan φ / tan(fov/2) from the centre.
+  const double edge = std::asin(kRadius / kDistance);
+  const double per_radian =
+      0.5 * kH / std::tan(0.5 * kFov * M_PI / 180.0) / (std::cos(edge) * std::cos(edge));
+  Film sharp;
+  render_frame(scene, turned(0.0), settings, 0, sharp);
+  EXPECT_LE(partial(sharp, true), 4);
+  for (double turn : {0.08, 0.16}) {  // the angle turned while the shutter is open, rad
+    Film blurred;
+    render_frame(scene, turned(0.0), settings, 0, blurred, {}, shutter(turn));
+    // Each side's coverage ramps linearly over per_radian·turn pixels, 90 %
+    // of them strictly between 0.05 and 0.95.
+    const double expected = 2.0 * 0.9 * per_radian * turn;
+    EXPECT_NEAR(partial(blurred, true), expected, 3.0) << turn;
+    // The turn is about +Y: the top and bottom edges stay sharp.
+    EXPECT_LE(partial(blurred, false), partial(sharp, false) + 2) << turn;
+    // Centred on the frame time: the smear is symmetric about the sharp image.
+    double sharp_sum = 0, blurred_sum = 0, sharp_x = 0, blurred_x = 0;
+    for (int x = 0; x < kW; ++x) {
+      sharp_sum += coverage(sharp, x, kH / 2), blurred_sum += coverage(blurred, x, kH / 2);
+      sharp_x += (x + 0.5) * coverage(sharp, x, kH / 2),
+          blurred_x += (x + 0.5) * coverage(blurred, x, kH / 2);
+    }
+    EXPECT_NEAR(blurred_x / blurred_sum, sharp_x / sharp_sum, 0.3) << turn;
+    // Z, N, albedo are the frame time's (pixel-centre rays at the shutter's centre).
+    EXPECT_EQ(blurred.depth, sharp.depth);
+  }
+}
+
+}  // namespace pathcast::render
