@@ -16,5 +16,7 @@ Command add_render_command(CLI::App& cli);
 Command add_info_command(CLI::App& cli);
 Command add_demo_command(CLI::App& cli);
 Command add_compare_command(CLI::App& cli);
+Command add_import_command(CLI::App& cli);
+Command add_export_command(CLI::App& cli);
 
 }  // namespace pathcast::app

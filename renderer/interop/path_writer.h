@@ -1,0 +1,27 @@
+// A camera path from another tool, written as a normal pathcast camera path
+// file (SPEC §3) that explains itself: where it came from, what the source's
+// interpolation was, which pathcast methods are closest, which conventions
+// were converted. The file loads with io::load_camera_path like any other.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "path/keyframes.h"
+
+namespace pathcast::interop {
+
+struct ImportedPath {
+  path::PathSpec spec;             // keys in pathcast's conventions, methods chosen
+  std::vector<std::string> notes;  // comment lines for the file's header (without '#')
+  bool handles = false;            // write the keys' Bézier handles
+};
+
+// The YAML text. Numbers are written in their shortest form that reads back
+// as the same double, so loading the file gives exactly `spec`'s keys.
+std::string write_path_yaml(const ImportedPath& path);
+
+// Shortest round-trip text of a double (whole numbers without exponent).
+std::string shortest(double v);
+
+}  // namespace pathcast::interop
