@@ -76,8 +76,8 @@ int run_export(const ExportCliOptions& o) {
     if (fov_varies)
       std::fprintf(
           stderr,
-          "pathcast: warning: %s: the field of view changes along the path; glTF 2.0 cannot animate a "
-          "camera's yfov (without KHR_animation_pointer), so the camera keeps the first frame's %s degrees\n",
+          "pathcast: warning: %s: the field of view changes along the path; it is animated with "
+          "KHR_animation_pointer, and viewers without that extension keep the first frame's %s degrees\n",
           o.output.c_str(), interop::shortest(frames.front().fov_deg).c_str());
   } else {
     bytes = interop::export_nerfstudio(frames, camera, settings);

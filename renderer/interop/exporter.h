@@ -32,8 +32,9 @@ struct ExportSettings {
 
 // The glTF asset: `.glb` bytes when `binary`, else `.gltf` JSON text with
 // the buffer embedded as a base64 data URI (one self-contained file).
-// The camera's yfov is the first frame's (glTF 2.0 cannot animate it without
-// KHR_animation_pointer); `fov_varies` tells the caller to say so.
+// The camera's yfov is the first frame's; when the fov changes (`fov_varies`)
+// it is also animated through KHR_animation_pointer, which glTF 2.0 viewers
+// without that extension ignore (the caller says so).
 std::string export_gltf(const std::vector<BakedFrame>& frames, double fps, const ExportSettings& settings,
                         bool binary, bool& fov_varies);
 

@@ -90,6 +90,8 @@ glm::dvec3 sample_vec3(const Sampler& s, double t) {
   return {component(s, w, 0), component(s, w, 1), component(s, w, 2)};
 }
 
+double sample_scalar(const Sampler& s, double t) { return component(s, locate(s, t), 0); }
+
 glm::dquat sample_rotation(const Sampler& s, double t) {
   const Where w = locate(s, t);
   if (s.interpolation == Interpolation::Linear && w.segment >= 0 &&

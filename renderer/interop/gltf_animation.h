@@ -34,6 +34,7 @@ struct Sampler {
 
 glm::dvec3 sample_vec3(const Sampler& s, double t);
 glm::dquat sample_rotation(const Sampler& s, double t);  // unit
+double sample_scalar(const Sampler& s, double t);        // width 1
 
 // d/dt of a translation sampler at t; at a key the one-sided derivative
 // (`right`: of the segment starting there). Zero outside the keys and for STEP.

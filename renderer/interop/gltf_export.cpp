@@ -52,6 +52,12 @@ std::string export_gltf(const std::vector<BakedFrame>& frames, double fps, const
 
   fov_varies = false;
   for (const BakedFrame& f : frames) fov_varies = fov_varies || f.fov_deg != frames.front().fov_deg;
+  // glTF 2.0 itself cannot animate yfov; KHR_animation_pointer can, and
+  // viewers without it ignore the channel (it is only "used", not required).
+  const std::size_t fov_offset = bin.size();
+  if (fov_varies)
+    for (const BakedFrame& f : frames) put_floats(bin, {f.fov_deg * std::numbers::pi / 180.0});
+  const std::size_t fov_bytes = bin.size() - fov_offset;
 
   const std::size_t n = frames.size();
   ordered_json j;
@@ -79,6 +85,16 @@ std::string export_gltf(const std::vector<BakedFrame>& frames, double fps, const
                             {"channels",
                              {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}},
                               {{"sampler", 1}, {"target", {{"node", 0}, {"path", "rotation"}}}}}}}});
+  if (fov_varies) {
+    j["extensionsUsed"] = {"KHR_animation_pointer"};
+    auto& anim = j["animations"][0];
+    anim["samplers"].push_back({{"input", 0}, {"output", 3}, {"interpolation", "LINEAR"}});
+    anim["channels"].push_back(
+        {{"sampler", 2},
+         {"target",
+          {{"path", "pointer"},
+           {"extensions", {{"KHR_animation_pointer", {{"pointer", "/cameras/0/perspective/yfov"}}}}}}}});
+  }
   // An animation's input accessor must give min and max (glTF 2.0 §3.11).
   const float t_min = static_cast<float>(frames.front().t), t_max = static_cast<float>(frames.back().t);
   j["accessors"] =
@@ -94,6 +110,10 @@ std::string export_gltf(const std::vector<BakedFrame>& frames, double fps, const
       {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", times_bytes}},
        {{"buffer", 0}, {"byteOffset", times_bytes}, {"byteLength", translation_bytes}},
        {{"buffer", 0}, {"byteOffset", times_bytes + translation_bytes}, {"byteLength", rotation_bytes}}});
+  if (fov_varies) {
+    j["accessors"].push_back({{"bufferView", 3}, {"componentType", 5126}, {"count", n}, {"type", "SCALAR"}});
+    j["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", fov_offset}, {"byteLength", fov_bytes}});
+  }
   if (!binary) {
     j["buffers"] =
         ordered_json::array({{{"byteLength", bin.size()},

@@ -16,9 +16,20 @@ namespace pathcast::interop {
 
 namespace {
 
-enum class Target { Translation, Rotation, Scale };
+// Yfov: KHR_animation_pointer on /cameras/N/perspective/yfov of the chosen camera.
+enum class Target { Translation, Rotation, Scale, Yfov };
 std::string_view target_name(Target t) {
-  return t == Target::Translation ? "translation" : t == Target::Rotation ? "rotation" : "scale";
+  switch (t) {
+    case Target::Translation:
+      return "translation";
+    case Target::Rotation:
+      return "rotation";
+    case Target::Scale:
+      return "scale";
+    case Target::Yfov:
+      return "yfov (KHR_animation_pointer)";
+  }
+  return "";
 }
 
 struct Node {
@@ -130,7 +141,7 @@ std::size_t choose_camera(const JsonRef& root, const std::vector<Node>& nodes, c
 
 Sampler read_sampler(const GltfDocument& doc, const JsonRef& s, Target target) {
   Sampler out;
-  out.width = target == Target::Rotation ? 4 : 3;
+  out.width = target == Target::Rotation ? 4 : target == Target::Yfov ? 1 : 3;
   if (auto i = s.find("interpolation")) {
     const std::string name = i->string();
     if (name == "STEP")
@@ -151,8 +162,11 @@ Sampler read_sampler(const GltfDocument& doc, const JsonRef& s, Target target) {
   for (double t : out.times)
     if (!(std::abs(t) <= kMaxTime)) input.fail("a key time beyond " + shortest(kMaxTime) + " s");
   const JsonRef output = s.get("output");
-  out.values =
-      doc.read_accessor(output, target == Target::Rotation ? "VEC4" : "VEC3", target == Target::Rotation);
+  out.values = doc.read_accessor(output,
+                                 target == Target::Rotation ? "VEC4"
+                                 : target == Target::Yfov   ? "SCALAR"
+                                                            : "VEC3",
+                                 target == Target::Rotation);
   const std::size_t per_key = out.interpolation == Interpolation::CubicSpline ? 3 : 1;
   if (out.values.size() != out.times.size() * per_key * out.width)
     output.fail("holds " + std::to_string(out.values.size() / out.width) + " values for " +
@@ -178,7 +192,10 @@ struct Animation {
 
 // The first animation with a channel on the camera or one of its ancestors.
 std::optional<Animation> read_animation(const GltfDocument& doc, const std::vector<Node>& nodes,
-                                        const std::set<std::size_t>& chain, std::vector<std::string>& notes) {
+                                        const std::set<std::size_t>& chain, std::size_t cam_node,
+                                        std::vector<std::string>& notes) {
+  const std::string yfov_pointer =
+      "/cameras/" + std::to_string(*nodes[cam_node].camera) + "/perspective/yfov";
   const auto list = doc.root().find("animations");
   if (!list) return std::nullopt;
   std::optional<Animation> chosen;
@@ -191,6 +208,20 @@ std::optional<Animation> read_animation(const GltfDocument& doc, const std::vect
     if (auto n = anim.find("name")) out.name = n->string();
     for (const JsonRef& ch : anim.get("channels").items()) {
       const JsonRef target = ch.get("target");
+      // KHR_animation_pointer: the chosen camera's yfov may be animated.
+      if (target.has("path") && target.get("path").json() == "pointer") {
+        const auto ext = target.find("extensions");
+        if (!ext || !ext->has("KHR_animation_pointer")) continue;
+        if (ext->get("KHR_animation_pointer").get("pointer").string() != yfov_pointer) continue;
+        const JsonRef sampler = samplers.at(ch.get("sampler").index(samplers.size(), "samplers"));
+        Sampler fov = read_sampler(doc, sampler, Target::Yfov);
+        for (std::size_t k = 0; k < fov.keys(); ++k)
+          if (!(fov.value(k, 0) > 0.0 && fov.value(k, 0) < std::numbers::pi))
+            sampler.get("output").fail("yfov " + std::to_string(k) + " is " + shortest(fov.value(k, 0)) +
+                                       ": expected radians, 0 < yfov < π");
+        out.channels.push_back({cam_node, Target::Yfov, std::move(fov)});
+        continue;
+      }
       const auto node_ref = target.find("node");
       if (!node_ref) continue;  // glTF: a channel without a node is for an extension; ignore it
       const std::size_t node = node_ref->index(nodes.size(), "nodes");
@@ -230,7 +261,7 @@ glm::dmat4 local_matrix(const Node& node, std::size_t index, const std::vector<C
   glm::dvec3 tr = node.translation, sc = node.scale;
   glm::dquat rot = node.rotation;
   for (const Channel& c : channels) {
-    if (c.node != index) continue;
+    if (c.node != index || c.target == Target::Yfov) continue;
     if (c.target == Target::Translation)
       tr = sample_vec3(c.sampler, t);
     else if (c.target == Target::Scale)
@@ -259,15 +290,6 @@ std::vector<double> key_times(const std::vector<Channel>& channels, double fps) 
     }
   }
   return {out.begin(), out.end()};
-}
-
-std::string channel_list(const std::vector<Channel>& channels, const std::vector<Node>& nodes) {
-  std::string s;
-  for (const Channel& c : channels)
-    s += (s.empty() ? "" : "; ") + std::string("node ") + std::to_string(c.node) +
-         name_suffix(nodes[c.node].name) + " " + std::string(target_name(c.target)) + " " +
-         std::string(to_string(c.sampler.interpolation)) + " (" + std::to_string(c.sampler.keys()) + " keys)";
-  return s;
 }
 
 }  // namespace
@@ -305,7 +327,7 @@ ImportedPath import_gltf(const GltfDocument& doc, const ImportOptions& options) 
 
   ImportedPath out;
   std::vector<std::string> extra_notes;
-  const auto animation = read_animation(doc, nodes, on_chain, extra_notes);
+  const auto animation = read_animation(doc, nodes, on_chain, cam_node, extra_notes);
   const std::string cam_label = "node " + std::to_string(cam_node) + name_suffix(nodes[cam_node].name) +
                                 ", camera " + std::to_string(*nodes[cam_node].camera) +
                                 name_suffix(camera_name(root, nodes[cam_node]));
@@ -375,6 +397,8 @@ ImportedPath import_gltf(const GltfDocument& doc, const ImportOptions& options) 
     key.position = to_world_m * glm::dvec3(world[3]);
     qs.push_back(to_world * path::quat_from_matrix(*rot));
     key.fov_deg = yfov * 180.0 / std::numbers::pi;
+    for (const Channel& c : channels)
+      if (c.target == Target::Yfov) key.fov_deg = sample_scalar(c.sampler, t) * 180.0 / std::numbers::pi;
     spec.keys.push_back(key);
   }
   canonicalise_signs(qs);
@@ -397,12 +421,15 @@ ImportedPath import_gltf(const GltfDocument& doc, const ImportOptions& options) 
   // The file explains itself.
   auto& n = out.notes;
   n.push_back("Imported by `pathcast import` from " + doc.file() + " (glTF 2.0).");
-  n.push_back("Camera: " + cam_label + ", perspective, yfov " + shortest(yfov) + " rad = fov_deg " +
-              shortest(yfov * 180.0 / std::numbers::pi) +
-              " (aspectRatio is not used: pathcast takes the image size");
-  n.push_back("from the scene or the command line).");
-  n.push_back("Animation " + std::to_string(animation->index) + name_suffix(animation->name) + ": " +
-              channel_list(channels, nodes) + ".");
+  n.push_back("Camera: " + cam_label + ", perspective, yfov " + shortest(yfov) +
+              " rad = " + shortest(yfov * 180.0 / std::numbers::pi) + " degrees");
+  n.push_back("(aspectRatio is not used: pathcast takes the image size from the scene or the command line).");
+  n.push_back("Animation " + std::to_string(animation->index) + name_suffix(animation->name) +
+              ", its channels:");
+  for (const Channel& c : channels)
+    n.push_back("  node " + std::to_string(c.node) + name_suffix(nodes[c.node].name) + " " +
+                std::string(target_name(c.target)) + " " + std::string(to_string(c.sampler.interpolation)) +
+                " (" + std::to_string(c.sampler.keys()) + " keys)");
   for (const std::string& e : extra_notes) n.push_back(e + ".");
   if (chain.size() > 1) {
     std::string parents;

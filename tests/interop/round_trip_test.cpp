@@ -52,7 +52,7 @@ void expect_same_frames(const path::CameraPath& a, const path::CameraPath& b, do
   EXPECT_LT(worst_t, 1e-9) << what;
   EXPECT_LT(worst_p, tol) << what;
   EXPECT_LT(worst_q, tol) << what;
-  (void)worst_f;
+  EXPECT_LT(worst_f, tol * 100) << what;  // degrees
 }
 
 std::string write_bytes(const std::string& name, const std::string& bytes) {
@@ -135,7 +135,12 @@ TEST(GltfExport, StructureIsWhatViewersRead) {
   const std::size_t n = frames.size();
   ASSERT_EQ(n, 67u);  // 0.25 .. 3 s at 24 fps: floor(2.75·24) + 1
   EXPECT_EQ(j["asset"]["version"], "2.0");
-  ASSERT_EQ(j["accessors"].size(), 3u);
+  ASSERT_EQ(j["accessors"].size(), 4u);  // times, translation, rotation, yfov (the fov changes)
+  EXPECT_EQ(j["extensionsUsed"][0], "KHR_animation_pointer");
+  EXPECT_EQ(j["animations"][0]["channels"][2]["target"]["extensions"]["KHR_animation_pointer"]["pointer"],
+            "/cameras/0/perspective/yfov");
+  EXPECT_EQ(j["accessors"][3]["count"], n);
+  EXPECT_EQ(j["bufferViews"][3]["byteLength"], n * 4);
   const char* types[] = {"SCALAR", "VEC3", "VEC4"};
   const std::size_t sizes[] = {4, 12, 16};
   std::size_t total = 0;
@@ -147,7 +152,7 @@ TEST(GltfExport, StructureIsWhatViewersRead) {
     EXPECT_EQ(j["bufferViews"][a]["byteOffset"], total);
     total += n * sizes[a];
   }
-  EXPECT_EQ(j["buffers"][0]["byteLength"], total);
+  EXPECT_EQ(j["buffers"][0]["byteLength"], total + n * 4);
   EXPECT_EQ(j["accessors"][0]["min"][0].get<double>(), static_cast<float>(0.25));
   EXPECT_EQ(j["accessors"][0]["max"][0].get<double>(), static_cast<float>(frames.back().t));
   EXPECT_EQ(j["animations"][0]["samplers"][0]["interpolation"], "LINEAR");
@@ -158,7 +163,7 @@ TEST(GltfExport, StructureIsWhatViewersRead) {
   std::string bytes;
   const std::string uri = j["buffers"][0]["uri"];
   ASSERT_TRUE(interop::decode_base64(uri.substr(uri.find(',') + 1), bytes));
-  ASSERT_EQ(bytes.size(), total);
+  ASSERT_EQ(bytes.size(), total + n * 4);
   float t1;
   std::memcpy(&t1, bytes.data() + 4, 4);
   EXPECT_EQ(t1, static_cast<float>(0.25 + 1.0 / 24));
