@@ -65,7 +65,7 @@ if(PATHCAST_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
 
+# bench/: pathcast_bench, its own small harness (BENCHMARKS.md).
 if(PATHCAST_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-  find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()

@@ -121,7 +121,7 @@ JobResult render_frames(const render::EmbreeScene& scene, const RenderRequest& r
   for (int k : plan.to_render) {
     if ((result.stop_signal = StopOnSignals::requested()) != 0) break;
     const path::Pose pose = request.camera.pose_at(request.camera.frame_time(k));
-    render::Film film;
+    render::Film film = queue.spare_film();  // a written frame's buffers, when one is free
     const auto frame_start = Clock::now();
     render::render_frame(scene, pose, request.settings, k, film);
     const double seconds = std::chrono::duration<double>(Clock::now() - frame_start).count();

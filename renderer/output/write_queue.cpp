@@ -52,6 +52,14 @@ std::size_t WriteQueue::written() const {
   return written_;
 }
 
+render::Film WriteQueue::spare_film() {
+  std::lock_guard lock(mutex_);
+  if (spares_.empty()) return {};
+  render::Film film = std::move(spares_.back());
+  spares_.pop_back();
+  return film;
+}
+
 void WriteQueue::writer_loop() {
   using Clock = std::chrono::steady_clock;
   for (;;) {
@@ -71,6 +79,7 @@ void WriteQueue::writer_loop() {
       if (on_written_) on_written_({job.metadata.frame, job.render_seconds, seconds});
       std::lock_guard lock(mutex_);
       ++written_;
+      if (spares_.size() < capacity_ + writers_.size()) spares_.push_back(std::move(job.film));
     } catch (...) {
       std::lock_guard lock(mutex_);
       if (!error_) error_ = std::current_exception();

@@ -55,6 +55,12 @@ class WriteQueue {
 
   std::size_t written() const;
 
+  // A film whose frame has been written, buffers kept, for the next frame to
+  // render into (render_frame overwrites every pixel); an empty Film when
+  // none is free yet. Recycling spares the producer a 44-byte-a-pixel
+  // allocation, zero fill and page faults per frame (BENCHMARKS.md).
+  render::Film spare_film();
+
  private:
   void writer_loop();
   void rethrow_if_failed();  // with mutex_ held
@@ -64,6 +70,7 @@ class WriteQueue {
   mutable std::mutex mutex_;
   std::condition_variable not_full_, not_empty_;
   std::deque<FrameJob> pending_;
+  std::vector<render::Film> spares_;  // at most capacity + writers: never more films than in flight
   std::vector<std::thread> writers_;
   std::exception_ptr error_;
   std::size_t written_ = 0;
