@@ -189,7 +189,7 @@ BatchResult run_batch(const BatchPlan& plan, const RunSettings& settings) {
             if (plan.jobs[other].scene_key == job.scene_key) outcomes.fail(other, e);
         }
         if (scene) try {
-            output::FrameJob frame = render_job_frame(*scene, job.request, work[i].frame);
+            output::FrameJob frame = render_job_frame(*scene, job.request, work[i].frame, queue.spare_film());
             frame.tag = j;
             outcomes.update(j, [&](JobOutcome& o) { o.render_seconds += frame.render_seconds; });
             queue.push(std::move(frame));

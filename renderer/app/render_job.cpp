@@ -123,10 +123,12 @@ std::size_t remove_stale_temporaries(const RenderRequest& request) {
   return output::remove_stale_temporaries(finals);
 }
 
-output::FrameJob render_job_frame(const render::EmbreeScene& scene, const RenderRequest& request, int k) {
+output::FrameJob render_job_frame(const render::EmbreeScene& scene, const RenderRequest& request, int k,
+                                  render::Film film) {
   using Clock = std::chrono::steady_clock;
   const path::Pose pose = request.camera.pose_at(request.camera.frame_time(k));
   output::FrameJob frame;
+  frame.film = std::move(film);
   const auto start = Clock::now();
   const std::vector<path::Pose> shutter =
       shutter_poses(request.camera, request.camera.frame_time(k), request.settings.shutter);
@@ -150,7 +152,7 @@ JobResult render_frames(const render::EmbreeScene& scene, const RenderRequest& r
   });
   for (int k : plan.to_render) {
     if ((result.stop_signal = StopOnSignals::requested()) != 0) break;
-    output::FrameJob frame = render_job_frame(scene, request, k);
+    output::FrameJob frame = render_job_frame(scene, request, k, queue.spare_film());
     result.render_seconds += frame.render_seconds;
     queue.push(std::move(frame));
     ++result.rendered;

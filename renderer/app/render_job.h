@@ -74,7 +74,10 @@ JobResult render_frames(const render::EmbreeScene& scene, const RenderRequest& r
 // Ray casts frame `k` of the request into a frame ready for a WriteQueue:
 // film, metadata and targets (none without output), its render time set.
 // The step render_frames repeats; `batch` interleaves it across jobs.
-output::FrameJob render_job_frame(const render::EmbreeScene& scene, const RenderRequest& request, int k);
+// `film` may be a written frame's buffers (WriteQueue::spare_film), reused
+// so that a long run allocates no film per frame.
+output::FrameJob render_job_frame(const render::EmbreeScene& scene, const RenderRequest& request, int k,
+                                  render::Film film = {});
 
 // The write queue's size for a render loop: frames in flight between the
 // renderer and the writers — enough to keep both busy, few enough that
