@@ -112,7 +112,7 @@ TEST(JobsLoader, Errors) {
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n" + kJob + kJob), ExitCode::DataError, "j.yaml:4:12",
                            {"jobs[1].name: duplicate job name 'a'", "first given at line 3, column 12"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - {name: 'a b', scene: s, path: p, output: o.png}\n"),
-                           ExitCode::DataError, "j.yaml:3:12", {"jobs[0].name: expected a job name", "found \"a b\""}));
+                           ExitCode::DataError, "j.yaml:3:12", {"jobs[0].name: expected a job name", "found the quoted string \"a b\""}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - {name: ../x, scene: s, path: p, output: o.png}\n"),
                            ExitCode::DataError, "j.yaml:3:12", {"jobs[0].name", "found '../x'"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\ndefaults: {widht: 3}\njobs:\n" + kJob), ExitCode::DataError,
