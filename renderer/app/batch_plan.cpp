@@ -131,15 +131,18 @@ BatchPlan plan_batch(const io::JobsFile& file, const BatchSettings& settings) {
       position = o.position->value;
       if (position == path::PositionMethod::Lagrange && path_spec.loop && !position_override)
         throw_data_error(o.position->where,
-                         o.position->field + ": lagrange cannot close a loop (it is one polynomial through all "
-                         "keys), and " + spec.path.value + " has 'loop: true'" + note(*o.position) +
-                         ": expected linear or bezier");
+                         o.position->field +
+                             ": lagrange cannot close a loop (it is one polynomial through all "
+                             "keys), and " +
+                             spec.path.value + " has 'loop: true'" + note(*o.position) +
+                             ": expected linear or bezier");
     }
     if (position_override) {
       position = *position_override;
       if (position == path::PositionMethod::Lagrange && path_spec.loop)
-        throw_usage_error("--position lagrange cannot close a loop (it is one polynomial through all keys); job '" +
-                          name + "' renders " + spec.path.value + ", which has 'loop: true'");
+        throw_usage_error(
+            "--position lagrange cannot close a loop (it is one polynomial through all keys); job '" + name +
+            "' renders " + spec.path.value + ", which has 'loop: true'");
     }
     const path::OrientationMethod orientation =
         orientation_override.value_or(o.orientation ? o.orientation->value : path_spec.orientation);
@@ -166,27 +169,40 @@ BatchPlan plan_batch(const io::JobsFile& file, const BatchSettings& settings) {
     const bool png = cli.png || (o.png && o.png->value), exr = cli.exr || (o.exr && o.exr->value);
     const output::OutputPattern pattern =
         at_field(spec.output, "", [&] { return output::OutputPattern(spec.output.value, png, exr); });
-    at_field(spec.output, "", [&] { pattern.check_frame_count(own_selection.size()); return 0; });
-    for_job(name, [&] { pattern.check_frame_count(selection.size()); return 0; });
+    at_field(spec.output, "", [&] {
+      pattern.check_frame_count(own_selection.size());
+      return 0;
+    });
+    for_job(name, [&] {
+      pattern.check_frame_count(selection.size());
+      return 0;
+    });
 
     std::optional<fs::path> video;
     if (spec.video) {
       video = fs::path(spec.video->value);
       if (static_cast<int>(own_selection.size()) != frame_count)
         throw_data_error(spec.video->where,
-                         spec.video->field + ": a video needs every frame of the path, but " + o.frames->field +
-                             " selects " + std::to_string(own_selection.size()) + " of its " +
-                             std::to_string(frame_count) + " frames: expected no 'frames' for a job with a video");
+                         spec.video->field + ": a video needs every frame of the path, but " +
+                             o.frames->field + " selects " + std::to_string(own_selection.size()) +
+                             " of its " + std::to_string(frame_count) +
+                             " frames: expected no 'frames' for a job with a video");
     }
 
     for (int k : selection)
       for (const output::OutputTarget& t : pattern.targets(k))
-        claims.claim(t.path, static_cast<int>(j), file, spec.output, "frame " + std::to_string(k) + " goes to");
+        claims.claim(t.path, static_cast<int>(j), file, spec.output,
+                     "frame " + std::to_string(k) + " goes to");
     if (spec.video) claims.claim(*video, static_cast<int>(j), file, *spec.video, "the video goes to");
 
     std::optional<output::OutputPattern> output;
     if (!cli.no_output) output = pattern;
-    RenderRequest request{camera,     s,       {}, std::move(output), cli.force, std::nullopt,
+    RenderRequest request{camera,
+                          s,
+                          {},
+                          std::move(output),
+                          cli.force,
+                          std::nullopt,
                           cli.quiet ? ProgressMode::Quiet : ProgressMode::Auto};
     plan.jobs.push_back(BatchJob{name, scene_key, std::move(request), frame_count,
                                  static_cast<int>(selection.size()), video, ""});
@@ -220,8 +236,8 @@ BatchPlan plan_batch(const io::JobsFile& file, const BatchSettings& settings) {
       job.video_note = "--no-output writes no frames to encode";
     else if (plan.shard.count > 1)
       job.video_note = "shard " + std::to_string(plan.shard.index) + "/" + std::to_string(plan.shard.count) +
-                       " (from " + plan.shard.source + ") renders part of it; run 'pathcast batch " + file.file +
-                       " --encode-only' once every shard is done";
+                       " (from " + plan.shard.source + ") renders part of it; run 'pathcast batch " +
+                       file.file + " --encode-only' once every shard is done";
     else if (job.selected != job.frame_count)
       job.video_note = "--frames renders " + std::to_string(job.selected) + " of its " +
                        std::to_string(job.frame_count) + " frames";

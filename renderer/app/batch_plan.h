@@ -31,12 +31,12 @@ namespace pathcast::app {
 
 struct BatchJob {
   std::string name;
-  std::string scene_key;   // the scene file, canonical: the key of the scene cache
-  RenderRequest request;   // frames: those this process owns; video: set when this process encodes it
-  int frame_count = 0;     // frames of the path
-  int selected = 0;        // frames the batch renders of this job, all shards together
+  std::string scene_key;  // the scene file, canonical: the key of the scene cache
+  RenderRequest request;  // frames: those this process owns; video: set when this process encodes it
+  int frame_count = 0;    // frames of the path
+  int selected = 0;       // frames the batch renders of this job, all shards together
   std::optional<std::filesystem::path> video;  // the job's video, whether or not this process encodes it
-  std::string video_note;  // why this process does not encode it, if it does not
+  std::string video_note;                      // why this process does not encode it, if it does not
 };
 
 struct WorkItem {
@@ -48,9 +48,9 @@ struct BatchPlan {
   std::string jobs_file;
   std::vector<BatchJob> jobs;
   std::map<std::string, scene::SceneDescription> scenes;  // by canonical scene file
-  std::vector<WorkItem> owned;  // this process's pairs, in the batch's order
-  int selected_total = 0;       // pairs of the whole batch, all shards together
-  Shard shard;                  // count 1: not sharded
+  std::vector<WorkItem> owned;                            // this process's pairs, in the batch's order
+  int selected_total = 0;                                 // pairs of the whole batch, all shards together
+  Shard shard;                                            // count 1: not sharded
 };
 
 struct BatchSettings {

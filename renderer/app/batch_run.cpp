@@ -87,8 +87,8 @@ class SceneCache {
       slot = std::make_unique<render::EmbreeScene>(plan_.scenes.at(key));
       ++builds_;
       if (slot->stats().degenerate_dropped > 0)
-        std::fprintf(stderr, "pathcast: %s: warning: dropped %zu degenerate (zero-area) triangles\n", key.c_str(),
-                     slot->stats().degenerate_dropped);
+        std::fprintf(stderr, "pathcast: %s: warning: dropped %zu degenerate (zero-area) triangles\n",
+                     key.c_str(), slot->stats().degenerate_dropped);
     }
     return *slot;
   }
@@ -103,7 +103,8 @@ class SceneCache {
 
 std::optional<tbb::global_control> limit_threads(int threads) {
   std::optional<tbb::global_control> limit;
-  if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  if (threads > 0)
+    limit.emplace(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   return limit;
 }
 
@@ -154,8 +155,8 @@ BatchResult run_batch(const BatchPlan& plan, const RunSettings& settings) {
     return n;
   }();
   if (!settings.quiet && skipped > 0)
-    std::fprintf(stderr, "pathcast: %d of %zu frames already complete, skipped (--force re-renders them)\n", skipped,
-                 plan.owned.size());
+    std::fprintf(stderr, "pathcast: %d of %zu frames already complete, skipped (--force re-renders them)\n",
+                 skipped, plan.owned.size());
 
   // Each scene is kept from its first frame to its last.
   std::map<std::string, std::size_t> last_use;
@@ -166,7 +167,8 @@ BatchResult run_batch(const BatchPlan& plan, const RunSettings& settings) {
   {
     const auto limit = limit_threads(settings.threads);
     SceneCache scenes(plan);
-    Progress progress(static_cast<int>(work.size()), settings.quiet ? ProgressMode::Quiet : ProgressMode::Auto);
+    Progress progress(static_cast<int>(work.size()),
+                      settings.quiet ? ProgressMode::Quiet : ProgressMode::Auto);
     output::WriteQueue queue(
         kWriteQueueCapacity, kWriterThreads,
         [&](const output::FrameWritten& w) {
@@ -254,9 +256,10 @@ BatchResult encode_batch(const BatchPlan& plan, const RunSettings& /*settings*/)
       for (int k = 0; k < job.frame_count; ++k) {
         const std::filesystem::path source = job.request.output->video_source(k);
         if (!output::final_exists(source))
-          throw Error(ExitCode::NoInput, "cannot encode " + job.video->string() + ": frame " + std::to_string(k) +
-                                             " of " + std::to_string(job.frame_count) + " is missing (" +
-                                             source.string() + "); render every shard of the batch first");
+          throw Error(ExitCode::NoInput, "cannot encode " + job.video->string() + ": frame " +
+                                             std::to_string(k) + " of " + std::to_string(job.frame_count) +
+                                             " is missing (" + source.string() +
+                                             "); render every shard of the batch first");
       }
       RenderRequest request = job.request;
       request.frames = all_frames(request.camera);

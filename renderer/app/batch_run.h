@@ -23,12 +23,12 @@
 namespace pathcast::app {
 
 struct JobOutcome {
-  int owned = 0;         // frames this process owns
-  int skipped = 0;       // already complete on disk (resume)
-  int rendered = 0;      // rendered and written (or discarded with --no-output)
-  int failed = 0;        // owned but not produced because the job failed
-  int exit_status = 0;   // the job's first failure's exit code, 0 when it succeeded
-  std::string error;     // that failure's message
+  int owned = 0;        // frames this process owns
+  int skipped = 0;      // already complete on disk (resume)
+  int rendered = 0;     // rendered and written (or discarded with --no-output)
+  int failed = 0;       // owned but not produced because the job failed
+  int exit_status = 0;  // the job's first failure's exit code, 0 when it succeeded
+  std::string error;    // that failure's message
   bool video_encoded = false;
   std::string video_note;       // why its video was not encoded
   double render_seconds = 0.0;  // ray casting, summed over its frames

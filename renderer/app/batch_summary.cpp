@@ -50,29 +50,31 @@ nlohmann::json summary_json(const BatchPlan& plan, const BatchResult& result, co
   }
   const int owned = result.frames(&JobOutcome::owned), rendered = result.frames(&JobOutcome::rendered),
             skipped = result.frames(&JobOutcome::skipped), failed = result.frames(&JobOutcome::failed);
-  return json{{"pathcast_version", PATHCAST_VERSION_STRING},
-              {"jobs_file", plan.jobs_file},
-              {"mode", mode},
-              {"shard", {{"index", plan.shard.index}, {"count", plan.shard.count}, {"source", plan.shard.source}}},
-              {"exit_status", result.exit_status()},
-              {"interrupted", result.stop_signal != 0},
-              {"seconds", result.seconds},
-              {"scenes_built", result.scenes_built},
-              {"jobs", {{"total", plan.jobs.size()}, {"failed", count_failed(result)}}},
-              {"frames",
-               {{"batch", plan.selected_total},
-                {"owned", owned},
-                {"rendered", rendered},
-                {"skipped", skipped},
-                {"failed", failed},
-                {"remaining", owned - rendered - skipped - failed}}},
-              {"job_results", std::move(jobs)}};
+  return json{
+      {"pathcast_version", PATHCAST_VERSION_STRING},
+      {"jobs_file", plan.jobs_file},
+      {"mode", mode},
+      {"shard", {{"index", plan.shard.index}, {"count", plan.shard.count}, {"source", plan.shard.source}}},
+      {"exit_status", result.exit_status()},
+      {"interrupted", result.stop_signal != 0},
+      {"seconds", result.seconds},
+      {"scenes_built", result.scenes_built},
+      {"jobs", {{"total", plan.jobs.size()}, {"failed", count_failed(result)}}},
+      {"frames",
+       {{"batch", plan.selected_total},
+        {"owned", owned},
+        {"rendered", rendered},
+        {"skipped", skipped},
+        {"failed", failed},
+        {"remaining", owned - rendered - skipped - failed}}},
+      {"job_results", std::move(jobs)}};
 }
 
 std::string summary_line(const BatchPlan& plan, const BatchResult& result) {
   const int failed_jobs = count_failed(result);
-  std::string line = fmt::format("batch: {} job{} ({} ok, {} failed)", plan.jobs.size(),
-                                 plan.jobs.size() == 1 ? "" : "s", plan.jobs.size() - failed_jobs, failed_jobs);
+  std::string line =
+      fmt::format("batch: {} job{} ({} ok, {} failed)", plan.jobs.size(), plan.jobs.size() == 1 ? "" : "s",
+                  plan.jobs.size() - failed_jobs, failed_jobs);
   if (plan.shard.count > 1) line += fmt::format(", shard {}/{}", plan.shard.index, plan.shard.count);
   line += fmt::format(", {} frames: {} rendered, {} skipped, {} failed", result.frames(&JobOutcome::owned),
                       result.frames(&JobOutcome::rendered), result.frames(&JobOutcome::skipped),
@@ -85,7 +87,8 @@ std::string summary_line(const BatchPlan& plan, const BatchResult& result) {
   return line;
 }
 
-std::filesystem::path default_summary_path(const std::string& jobs_file, const Shard& shard, bool encode_only) {
+std::filesystem::path default_summary_path(const std::string& jobs_file, const Shard& shard,
+                                           bool encode_only) {
   const std::filesystem::path file(jobs_file);
   std::string name = file.stem().string() + ".summary";
   if (encode_only)

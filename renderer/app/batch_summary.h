@@ -21,7 +21,8 @@ nlohmann::json summary_json(const BatchPlan& plan, const BatchResult& result, co
 // "pathcast: batch: 3 jobs (3 ok), 30 frames: 30 rendered, 0 skipped, 0 failed; 1 scene built; 1.20s"
 std::string summary_line(const BatchPlan& plan, const BatchResult& result);
 
-std::filesystem::path default_summary_path(const std::string& jobs_file, const Shard& shard, bool encode_only);
+std::filesystem::path default_summary_path(const std::string& jobs_file, const Shard& shard,
+                                           bool encode_only);
 
 // Error 73 when it cannot be written.
 void write_summary(const std::filesystem::path& file, const nlohmann::json& summary);

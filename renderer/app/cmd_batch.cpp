@@ -36,8 +36,10 @@ int run_batch_command(const BatchCommandOptions& o) {
   run.quiet = r.quiet;
   if (o.encode_only) {
     if (shard_option(r))
-      throw_usage_error("--encode-only encodes every job's video once, after all shards: it takes no --shard");
-    if (frames_option(r)) throw_usage_error("--encode-only encodes every frame of each video: it takes no --frames");
+      throw_usage_error(
+          "--encode-only encodes every job's video once, after all shards: it takes no --shard");
+    if (frames_option(r))
+      throw_usage_error("--encode-only encodes every frame of each video: it takes no --frames");
     if (r.no_output) throw_usage_error("--encode-only encodes existing frames; --no-output has none");
   }
 
@@ -59,8 +61,9 @@ int run_batch_command(const BatchCommandOptions& o) {
 
   // 4. The summary.
   if (!r.quiet) std::fprintf(stderr, "pathcast: %s\n", summary_line(plan, result).c_str());
-  const std::filesystem::path summary =
-      o.summary.empty() ? default_summary_path(o.jobs, plan.shard, o.encode_only) : std::filesystem::path(o.summary);
+  const std::filesystem::path summary = o.summary.empty()
+                                            ? default_summary_path(o.jobs, plan.shard, o.encode_only)
+                                            : std::filesystem::path(o.summary);
   try {
     write_summary(summary, summary_json(plan, result, o.encode_only ? "encode-only" : "render"));
   } catch (const Error& e) {
@@ -79,11 +82,13 @@ Command add_batch_command(CLI::App& cli) {
   sub->add_option("JOBS", o->jobs, "jobs file (YAML, 'batch: 1'; see jobs/example.yaml)")->required();
   add_image_options(*sub, o->r);
   add_frame_options(*sub, o->r);
-  sub->add_flag("--encode-only", o->encode_only,
-                "encode every job's video from its existing frames (once all shards are done); render nothing");
-  sub->add_option("--summary", o->summary,
-                  "write the JSON summary here (default: beside the jobs file, <stem>.summary.json; "
-                  "<stem>.summary.shard-I-of-N.json for a shard, <stem>.summary.encode.json with --encode-only)");
+  sub->add_flag(
+      "--encode-only", o->encode_only,
+      "encode every job's video from its existing frames (once all shards are done); render nothing");
+  sub->add_option(
+      "--summary", o->summary,
+      "write the JSON summary here (default: beside the jobs file, <stem>.summary.json; "
+      "<stem>.summary.shard-I-of-N.json for a shard, <stem>.summary.encode.json with --encode-only)");
   sub->footer(
       "Options given here override every job and the file's defaults; --frames replaces every job's frames.\n"
       "Resume is the default: frames whose files all exist are skipped (--force re-renders), so a batch\n"

@@ -108,9 +108,9 @@ output::FrameJob render_job_frame(const render::EmbreeScene& scene, const Render
   const auto start = Clock::now();
   render::render_frame(scene, pose, request.settings, k, frame.film);
   frame.render_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  frame.metadata = output::make_frame_metadata(k, pose, std::string(path::to_string(request.camera.orientation_method())),
-                                               std::string(path::to_string(request.camera.position_method())),
-                                               PATHCAST_VERSION_STRING);
+  frame.metadata = output::make_frame_metadata(
+      k, pose, std::string(path::to_string(request.camera.orientation_method())),
+      std::string(path::to_string(request.camera.position_method())), PATHCAST_VERSION_STRING);
   if (request.output) frame.targets = request.output->targets(k);
   return frame;
 }

@@ -30,12 +30,12 @@
 namespace pathcast::app {
 
 struct RenderRequest {
-  path::CameraPath camera;                     // with the interpolation methods to render
-  scene::RenderSettings settings;              // the scene's, after command-line overrides
-  std::vector<int> frames;                     // frame numbers this process owns (range, shard), ascending
-  std::optional<output::OutputPattern> output;     // none: render and discard (--no-output)
-  bool force = false;                          // re-render frames already complete on disk
-  std::optional<std::filesystem::path> video;  // encoded from every frame of the path afterwards
+  path::CameraPath camera;                      // with the interpolation methods to render
+  scene::RenderSettings settings;               // the scene's, after command-line overrides
+  std::vector<int> frames;                      // frame numbers this process owns (range, shard), ascending
+  std::optional<output::OutputPattern> output;  // none: render and discard (--no-output)
+  bool force = false;                           // re-render frames already complete on disk
+  std::optional<std::filesystem::path> video;   // encoded from every frame of the path afterwards
   ProgressMode progress = ProgressMode::Auto;
 };
 

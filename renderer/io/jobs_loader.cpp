@@ -15,11 +15,11 @@ namespace {
 constexpr std::string_view kWhatFile = "a jobs file (a YAML map starting with 'batch: 1')";
 constexpr std::array<std::string_view, 3> kTopKeys = {"batch", "defaults", "jobs"};
 // SPEC §8: the render options by their long names without dashes.
-constexpr std::array<std::string_view, 9> kOptionKeys = {"width",    "height", "spp", "integrator", "orientation",
-                                                         "position", "frames", "png", "exr"};
+constexpr std::array<std::string_view, 9> kOptionKeys = {
+    "width", "height", "spp", "integrator", "orientation", "position", "frames", "png", "exr"};
 constexpr std::array<std::string_view, 14> kJobKeys = {
-    "name",       "scene",       "path",     "output", "video", "width", "height",
-    "spp",        "integrator",  "orientation", "position", "frames", "png", "exr"};
+    "name", "scene",      "path",        "output",   "video",  "width", "height",
+    "spp",  "integrator", "orientation", "position", "frames", "png",   "exr"};
 constexpr std::array<std::string_view, 5> kIntegratorNames = {"shaded", "ao", "normals", "depth", "albedo"};
 constexpr std::array<std::string_view, 3> kOrientationNames = {"slerp", "squad", "squad-uniform"};
 constexpr std::array<std::string_view, 3> kPositionNames = {"linear", "bezier", "lagrange"};
@@ -38,17 +38,22 @@ int read_int_in(const YamlNode& n, std::int64_t lo, std::int64_t hi, const std::
 // The options of `m` (the defaults, or a job, whose other keys are read elsewhere).
 JobOptions read_options(const YamlMap& m) {
   JobOptions o;
-  if (auto v = m.find("width")) o.width = located(*v, read_int_in(*v, 1, kMaxImageSide, "an image width in pixels"));
+  if (auto v = m.find("width"))
+    o.width = located(*v, read_int_in(*v, 1, kMaxImageSide, "an image width in pixels"));
   if (auto v = m.find("height"))
     o.height = located(*v, read_int_in(*v, 1, kMaxImageSide, "an image height in pixels"));
-  if (auto v = m.find("spp")) o.spp = located(*v, read_int_in(*v, 1, kMaxSpp, "a number of samples per pixel"));
+  if (auto v = m.find("spp"))
+    o.spp = located(*v, read_int_in(*v, 1, kMaxSpp, "a number of samples per pixel"));
   if (auto v = m.find("integrator"))
     o.integrator = located(*v, *scene::parse_integrator(kIntegratorNames[v->choice(kIntegratorNames)]));
   if (auto v = m.find("orientation")) {
     // SPEC §4 names c2-spline; it comes with a later issue (as in the path loader).
     if (v->is_scalar() && v->yaml().Scalar() == "c2-spline")
-      v->fail("'c2-spline' is not available yet in this version of pathcast: expected slerp, squad or squad-uniform");
-    o.orientation = located(*v, *path::parse_orientation_method(kOrientationNames[v->choice(kOrientationNames)]));
+      v->fail(
+          "'c2-spline' is not available yet in this version of pathcast: expected slerp, squad or "
+          "squad-uniform");
+    o.orientation =
+        located(*v, *path::parse_orientation_method(kOrientationNames[v->choice(kOrientationNames)]));
   }
   if (auto v = m.find("position"))
     o.position = located(*v, *path::parse_position_method(kPositionNames[v->choice(kPositionNames)]));
@@ -70,8 +75,10 @@ bool is_name_char(char c) {
 }
 
 std::string read_name(const YamlNode& n) {
-  const std::string expected = "a job name: letters, digits, '.', '_' and '-', starting with a letter or digit, "
-                               "at most " + std::to_string(kMaxJobNameLength) + " characters";
+  const std::string expected =
+      "a job name: letters, digits, '.', '_' and '-', starting with a letter or digit, "
+      "at most " +
+      std::to_string(kMaxJobNameLength) + " characters";
   if (!n.is_scalar()) n.fail_expected(expected);
   const std::string name = n.text();
   bool ok = !name.empty() && name.size() <= kMaxJobNameLength && is_name_char(name[0]) && name[0] != '.' &&
@@ -82,7 +89,8 @@ std::string read_name(const YamlNode& n) {
 }
 
 // A file name as written, resolved against the jobs file's directory.
-Located<std::string> read_file_name(const YamlNode& n, const std::filesystem::path& base, std::string_view what) {
+Located<std::string> read_file_name(const YamlNode& n, const std::filesystem::path& base,
+                                    std::string_view what) {
   const std::string expected = std::string(what) + " (relative to the jobs file)";
   if (!n.is_scalar()) n.fail_expected(expected);
   const std::string written = n.text();
@@ -102,7 +110,8 @@ JobSpec read_job(const YamlNode& node, const std::filesystem::path& base) {
   job.scene = read_file_name(m.get("scene"), base, "a scene file name");
   job.path = read_file_name(m.get("path"), base, "a camera path file name");
   job.output = read_file_name(m.get("output"), base, "an output pattern such as out/frame_####.png");
-  if (auto v = m.find("video")) job.video = read_file_name(*v, base, "a video file name such as out/orbit.mp4");
+  if (auto v = m.find("video"))
+    job.video = read_file_name(*v, base, "a video file name such as out/orbit.mp4");
   job.options = read_options(m);
   return job;
 }
@@ -147,7 +156,8 @@ JobsFile read_jobs(const YamlDocument& doc, Diagnostics& diagnostics) {
   const YamlNode root = doc.root_map(kWhatFile);
   require_tag(root);
   const YamlMap top(root, kTopKeys);
-  top.get("batch").integer([](std::int64_t v) { return v == 1; }, "1 (the jobs file version this pathcast reads)");
+  top.get("batch").integer([](std::int64_t v) { return v == 1; },
+                           "1 (the jobs file version this pathcast reads)");
 
   JobsFile out;
   out.file = doc.file();
@@ -159,7 +169,8 @@ JobsFile read_jobs(const YamlDocument& doc, Diagnostics& diagnostics) {
   const std::vector<YamlNode> items = jobs.items();
   if (items.empty()) jobs.fail_expected(expected);
   if (items.size() > kMaxJobs)
-    jobs.fail("expected at most " + std::to_string(kMaxJobs) + " jobs, found " + std::to_string(items.size()));
+    jobs.fail("expected at most " + std::to_string(kMaxJobs) + " jobs, found " +
+              std::to_string(items.size()));
 
   const std::filesystem::path base = std::filesystem::path(doc.file()).parent_path();
   std::map<std::string, SourceMark> names;

@@ -62,13 +62,13 @@ JobOptions merge_options(const JobOptions& base, const JobOptions& over);
 
 struct JobSpec {
   Located<std::string> name;
-  SourceMark where;                          // the job's map
-  std::string field;                         // "jobs[2]"
-  Located<std::string> scene;                // resolved file name
-  Located<std::string> path;                 // resolved file name
-  Located<std::string> output;               // resolved pattern
+  SourceMark where;                           // the job's map
+  std::string field;                          // "jobs[2]"
+  Located<std::string> scene;                 // resolved file name
+  Located<std::string> path;                  // resolved file name
+  Located<std::string> output;                // resolved pattern
   std::optional<Located<std::string>> video;  // resolved file name
-  JobOptions options;                        // the job's own, not merged with the defaults
+  JobOptions options;                         // the job's own, not merged with the defaults
 };
 
 struct JobsFile {

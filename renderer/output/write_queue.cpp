@@ -7,7 +7,9 @@
 namespace pathcast::output {
 
 WriteQueue::WriteQueue(std::size_t capacity, int writers, Callback on_written, ErrorCallback on_error)
-    : capacity_(capacity < 1 ? 1 : capacity), on_written_(std::move(on_written)), on_error_(std::move(on_error)) {
+    : capacity_(capacity < 1 ? 1 : capacity),
+      on_written_(std::move(on_written)),
+      on_error_(std::move(on_error)) {
   const int n = writers < 1 ? 1 : writers;
   writers_.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) writers_.emplace_back([this] { writer_loop(); });

@@ -87,7 +87,12 @@ const std::vector<BadCase> kCases = {
      15,
      {"jobs[0].position: lagrange cannot close a loop", "has 'loop: true'", "expected linear or bezier"}},
     {"spp_zero.yaml", 65, "", 4, 8, {"defaults.spp: expected a number of samples per pixel", "found '0'"}},
-    {"bad_integrator.yaml", 65, "", 4, 125, {"jobs[0].integrator", "found 'normls'", "(did you mean 'normals'?)"}},
+    {"bad_integrator.yaml",
+     65,
+     "",
+     4,
+     125,
+     {"jobs[0].integrator", "found 'normls'", "(did you mean 'normals'?)"}},
     // The scene file's own errors are reported in the scene file.
     {"broken_scene.yaml",
      65,
@@ -95,7 +100,12 @@ const std::vector<BadCase> kCases = {
      4,
      41,
      {"objects[0].sphere.radius", "expected a radius > 0"}},
-    {"scene_is_a_path.yaml", 65, kShortPath, 3, 1, {"missing 'scene: 1'", "this looks like a camera path file"}},
+    {"scene_is_a_path.yaml",
+     65,
+     kShortPath,
+     3,
+     1,
+     {"missing 'scene: 1'", "this looks like a camera path file"}},
 };
 
 std::string one_line_error(const pathcast::testing::RunResult& r) {
@@ -118,7 +128,8 @@ TEST(BatchErrors, EveryBadJobsFileHasItsPlaceMessageAndStatus) {
     const std::string prefix = "pathcast: " + (c.place_file.empty() ? file : c.place_file) + ":" +
                                std::to_string(c.line) + ":" + std::to_string(c.column) + ": ";
     EXPECT_EQ(line.rfind(prefix, 0), 0u) << "expected prefix '" << prefix << "' in: " << line;
-    for (const char* w : c.words) EXPECT_NE(line.find(w), std::string::npos) << "missing '" << w << "' in: " << line;
+    for (const char* w : c.words)
+      EXPECT_NE(line.find(w), std::string::npos) << "missing '" << w << "' in: " << line;
     EXPECT_FALSE(fs::exists(summary)) << "nothing runs before the whole batch is validated";
   }
 }

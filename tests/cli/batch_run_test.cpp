@@ -24,8 +24,10 @@ const std::string kThreeJobs =
     "batch: 1\n"
     "defaults: {width: 48, height: 27, spp: 1}\n"
     "jobs:\n"
-    "  - {name: a, scene: @SRC@/scenes/primitives.yaml, path: @SRC@/tests/data/render/short.yaml, output: out/a/f_####.png}\n"
-    "  - {name: b, scene: @SRC@/scenes/primitives.yaml, path: @SRC@/tests/data/render/short.yaml, output: out/b/f_####.png,\n"
+    "  - {name: a, scene: @SRC@/scenes/primitives.yaml, path: @SRC@/tests/data/render/short.yaml, output: "
+    "out/a/f_####.png}\n"
+    "  - {name: b, scene: @SRC@/scenes/primitives.yaml, path: @SRC@/tests/data/render/short.yaml, output: "
+    "out/b/f_####.png,\n"
     "     integrator: normals, frames: 1-2}\n"
     "  - {name: c, scene: @SRC@/scenes/../scenes/primitives.yaml, path: @SRC@/tests/data/render/short.yaml,\n"
     "     output: out/c/f_####.exr, png: true, orientation: slerp, spp: 2}\n";
@@ -51,8 +53,9 @@ TEST(BatchRun, ThreeJobsOnOneSceneBuildItOnceAndTwoScenesTwice) {
   EXPECT_TRUE(fs::exists(dir / "out" / "c" / "f_0003.exr"));
 
   const fs::path two = batch_dir("two_scenes");
-  write_jobs(two, kThreeJobs + "  - {name: d, scene: @SRC@/tests/data/jobs/inputs/sphere.yaml, "
-                               "path: @SRC@/tests/data/render/short.yaml, output: out/d/f_####.png}\n");
+  write_jobs(two, kThreeJobs +
+                      "  - {name: d, scene: @SRC@/tests/data/jobs/inputs/sphere.yaml, "
+                      "path: @SRC@/tests/data/render/short.yaml, output: out/d/f_####.png}\n");
   const auto r2 = run_batch_env({"batch", (two / "jobs.yaml").string(), "--no-output", "--quiet"});
   ASSERT_EQ(r2.status, 0) << r2.err;
   EXPECT_EQ(summary_of(two)["scenes_built"], 2);
@@ -67,14 +70,16 @@ TEST(BatchRun, FramesAreThoseOfRenderAndResumeSkipsThem) {
   ASSERT_EQ(first.status, 0) << first.err;
   // SPEC §8 progress lines, counted over the whole batch, and the summary line.
   EXPECT_NE(first.err.find("frame 10/10 render "), std::string::npos) << first.err;
-  EXPECT_NE(first.err.find("pathcast: batch: 3 jobs (3 ok, 0 failed), 10 frames: 10 rendered, 0 skipped, 0 failed"),
-            std::string::npos)
+  EXPECT_NE(
+      first.err.find("pathcast: batch: 3 jobs (3 ok, 0 failed), 10 frames: 10 rendered, 0 skipped, 0 failed"),
+      std::string::npos)
       << first.err;
 
   // The same frames as `pathcast render` with the same settings, byte for byte.
   const fs::path single = batch_dir("resume_single");
-  const auto r = run_batch_env({"render", kScene, kShort, "-o", (single / "f_####.exr").string(), "--png", "--width",
-                                "48", "--height", "27", "--spp", "2", "--orientation", "slerp", "--quiet"});
+  const auto r =
+      run_batch_env({"render", kScene, kShort, "-o", (single / "f_####.exr").string(), "--png", "--width",
+                     "48", "--height", "27", "--spp", "2", "--orientation", "slerp", "--quiet"});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto batch_files = final_files(dir / "out" / "c");
   EXPECT_EQ(batch_files, final_files(single));
@@ -106,8 +111,9 @@ TEST(BatchRun, FramesAreThoseOfRenderAndResumeSkipsThem) {
 TEST(BatchRun, AFailingJobDoesNotStopTheOthers) {
   const fs::path dir = batch_dir("failing");
   std::ofstream(dir / "blocker") << "a file where job b wants a directory";
-  write_jobs(dir, kThreeJobs + "  - {name: bad, scene: @SRC@/scenes/primitives.yaml, "
-                               "path: @SRC@/tests/data/render/short.yaml, output: blocker/f_####.png}\n");
+  write_jobs(dir, kThreeJobs +
+                      "  - {name: bad, scene: @SRC@/scenes/primitives.yaml, "
+                      "path: @SRC@/tests/data/render/short.yaml, output: blocker/f_####.png}\n");
   const auto r = run_batch_env({"batch", (dir / "jobs.yaml").string(), "--quiet"});
   EXPECT_EQ(r.status, 73) << r.err;
   EXPECT_NE(r.err.find("pathcast: job 'bad' failed: cannot write frames into"), std::string::npos) << r.err;
@@ -124,10 +130,12 @@ TEST(BatchRun, AFailingJobDoesNotStopTheOthers) {
 
 TEST(BatchRun, AFailingVideoDoesNotStopTheOthers) {
   const fs::path dir = batch_dir("failing_video");
-  write_jobs(dir, kThreeJobs + "  - {name: v, scene: @SRC@/scenes/primitives.yaml, "
-                               "path: @SRC@/tests/data/render/short.yaml, output: out/v/f_####.png, video: v.mp4}\n");
+  write_jobs(dir, kThreeJobs +
+                      "  - {name: v, scene: @SRC@/scenes/primitives.yaml, "
+                      "path: @SRC@/tests/data/render/short.yaml, output: out/v/f_####.png, video: v.mp4}\n");
   // No ffmpeg on this PATH.
-  const auto r = run_batch_env({"batch", (dir / "jobs.yaml").string(), "--quiet"}, {{"PATH", "/nonexistent"}});
+  const auto r =
+      run_batch_env({"batch", (dir / "jobs.yaml").string(), "--quiet"}, {{"PATH", "/nonexistent"}});
   EXPECT_EQ(r.status, 73) << r.err;
   EXPECT_NE(r.err.find("pathcast: job 'v' failed: "), std::string::npos) << r.err;
   const auto s = summary_of(dir);
@@ -150,7 +158,9 @@ TEST(BatchRun, SummaryGoesWhereAsked) {
   const fs::path dir = batch_dir("summary");
   const fs::path jobs = write_jobs(dir, kThreeJobs);
   const fs::path where = dir / "elsewhere" / "s.json";
-  ASSERT_EQ(run_batch_env({"batch", jobs.string(), "--no-output", "--quiet", "--summary", where.string()}).status, 0);
+  ASSERT_EQ(
+      run_batch_env({"batch", jobs.string(), "--no-output", "--quiet", "--summary", where.string()}).status,
+      0);
   EXPECT_FALSE(fs::exists(dir / "jobs.summary.json"));
   const auto s = read_json(where);
   EXPECT_EQ(s["mode"], "render");

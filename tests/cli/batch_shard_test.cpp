@@ -26,13 +26,13 @@ const std::string kJobs =
     "     output: out/a/f_####.png, video: out/a.mp4}\n"
     "  - {name: b, scene: @SRC@/scenes/primitives.yaml, path: @SRC@/tests/data/render/short.yaml,\n"
     "     output: out/b/f_####.png, frames: 1-2, integrator: normals}\n"
-    "  - {name: c, scene: @SRC@/tests/data/jobs/inputs/sphere.yaml, path: @SRC@/tests/data/render/short.yaml,\n"
+    "  - {name: c, scene: @SRC@/tests/data/jobs/inputs/sphere.yaml, path: "
+    "@SRC@/tests/data/render/short.yaml,\n"
     "     output: out/c/f_####.exr}\n";
 
-const std::vector<std::string> kPairs = {"out/a/f_0000.png", "out/a/f_0001.png", "out/a/f_0002.png",
-                                         "out/a/f_0003.png", "out/b/f_0001.png", "out/b/f_0002.png",
-                                         "out/c/f_0000.exr", "out/c/f_0001.exr", "out/c/f_0002.exr",
-                                         "out/c/f_0003.exr"};
+const std::vector<std::string> kPairs = {
+    "out/a/f_0000.png", "out/a/f_0001.png", "out/a/f_0002.png", "out/a/f_0003.png", "out/b/f_0001.png",
+    "out/b/f_0002.png", "out/c/f_0000.exr", "out/c/f_0001.exr", "out/c/f_0002.exr", "out/c/f_0003.exr"};
 
 // The frames of the whole batch, rendered once without shards (no video:
 // frames only, to compare with the shards' union).
@@ -58,7 +58,8 @@ std::set<std::string> names(const std::map<std::string, std::string>& files) {
 // The pairs shard I/N owns: indices I, I+N, …
 std::set<std::string> expected_shard(int index, int count) {
   std::set<std::string> out;
-  for (std::size_t i = static_cast<std::size_t>(index); i < kPairs.size(); i += static_cast<std::size_t>(count))
+  for (std::size_t i = static_cast<std::size_t>(index); i < kPairs.size();
+       i += static_cast<std::size_t>(count))
     out.insert(kPairs[i]);
   return out;
 }
@@ -83,7 +84,8 @@ void run_shards(const std::string& name, int count, const std::function<EnvOverr
       if (!before.count(f)) added.insert(f);
     EXPECT_EQ(added, expected_shard(i, count));
     before = after;
-    const auto s = read_json(dir / ("jobs.summary.shard-" + std::to_string(i) + "-of-" + std::to_string(count) + ".json"));
+    const auto s = read_json(
+        dir / ("jobs.summary.shard-" + std::to_string(i) + "-of-" + std::to_string(count) + ".json"));
     EXPECT_EQ(s["shard"]["index"], i);
     EXPECT_EQ(s["shard"]["count"], count);
     EXPECT_EQ(s["shard"]["source"], source);
@@ -100,7 +102,10 @@ void run_shards(const std::string& name, int count, const std::function<EnvOverr
 TEST(BatchShards, ShardFlagPartitionsAllPairsOfTheBatch) {
   run_shards(
       "flag", 3, [](int) { return EnvOverrides{}; },
-      [](int i) { return std::vector<std::string>{"--shard", std::to_string(i) + "/3"}; }, "--shard");
+      [](int i) {
+        return std::vector<std::string>{"--shard", std::to_string(i) + "/3"};
+      },
+      "--shard");
 }
 
 TEST(BatchShards, SlurmArrayVariables) {
@@ -124,7 +129,9 @@ TEST(BatchShards, SlurmArrayVariables) {
 TEST(BatchShards, KubernetesIndexedJobVariables) {
   run_shards(
       "kubernetes", 2,
-      [](int i) { return EnvOverrides{{"JOB_COMPLETION_INDEX", std::to_string(i)}, {"PATHCAST_SHARDS", "2"}}; },
+      [](int i) {
+        return EnvOverrides{{"JOB_COMPLETION_INDEX", std::to_string(i)}, {"PATHCAST_SHARDS", "2"}};
+      },
       [](int) { return std::vector<std::string>{}; }, "kubernetes");
 }
 
@@ -135,7 +142,8 @@ TEST(BatchShards, TheFlagWinsOverTheEnvironmentAndBadVariablesAreUsageErrors) {
                                {{"SLURM_ARRAY_TASK_ID", "0"}, {"SLURM_ARRAY_TASK_COUNT", "2"}});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(names(final_files(dir)), expected_shard(1, 5));
-  const auto bad = run_batch_env({"batch", (dir / "jobs.yaml").string(), "--quiet"}, {{"JOB_COMPLETION_INDEX", "0"}});
+  const auto bad =
+      run_batch_env({"batch", (dir / "jobs.yaml").string(), "--quiet"}, {{"JOB_COMPLETION_INDEX", "0"}});
   EXPECT_EQ(bad.status, 64);
   EXPECT_NE(bad.err.find("PATHCAST_SHARDS"), std::string::npos) << bad.err;
 }

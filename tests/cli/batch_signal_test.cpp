@@ -22,7 +22,8 @@ const std::string kJobs =
     "batch: 1\n"
     "defaults: {width: 48, height: 27, spp: 1, frames: 0-59}\n"
     "jobs:\n"
-    "  - {name: orbit, scene: @SRC@/scenes/primitives.yaml, path: @SRC@/paths/orbit.yaml, output: out/o/f_####.png}\n"
+    "  - {name: orbit, scene: @SRC@/scenes/primitives.yaml, path: @SRC@/paths/orbit.yaml, output: "
+    "out/o/f_####.png}\n"
     "  - {name: sphere, scene: @SRC@/tests/data/jobs/inputs/sphere.yaml, path: @SRC@/paths/orbit.yaml,\n"
     "     output: out/s/f_####.png}\n";
 constexpr int kFrames = 120;
@@ -41,7 +42,8 @@ const std::map<std::string, std::string>& reference() {
 // Starts the batch in `dir` and sends `sig` once `k` frame files exist.
 // Returns the exit status, or -1 if the batch finished first.
 int signal_after(const fs::path& dir, int k, int sig) {
-  const pid_t pid = spawn_pathcast({"batch", (dir / "jobs.yaml").string()}, fs::path(dir.string() + ".err.txt"));
+  const pid_t pid =
+      spawn_pathcast({"batch", (dir / "jobs.yaml").string()}, fs::path(dir.string() + ".err.txt"));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (count_frames(dir / "out") < k && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::microseconds(500));

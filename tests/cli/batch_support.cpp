@@ -42,7 +42,9 @@ std::vector<std::string> environment(const EnvOverrides& env) {
   return out;
 }
 
-bool is_temporary(const std::string& name) { return name.size() > 1 && name[0] == '.' && name.find(".tmp-") != std::string::npos; }
+bool is_temporary(const std::string& name) {
+  return name.size() > 1 && name[0] == '.' && name.find(".tmp-") != std::string::npos;
+}
 bool is_frame(const fs::path& p) { return p.extension() == ".png" || p.extension() == ".exr"; }
 
 pid_t spawn(const std::vector<std::string>& args, const std::string& out, const std::string& err,

@@ -106,13 +106,15 @@ TEST(JobsLoader, Errors) {
                            {"missing 'batch: 1'", "looks like a scene file"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs: []\n"), ExitCode::DataError, "j.yaml:2:7",
                            {"jobs: expected a non-empty list of jobs", "found an empty list"}));
-  EXPECT_TRUE(throws_error(bad("batch: 1\n"), ExitCode::DataError, "j.yaml:1:1", {"missing required key 'jobs'"}));
+  EXPECT_TRUE(
+      throws_error(bad("batch: 1\n"), ExitCode::DataError, "j.yaml:1:1", {"missing required key 'jobs'"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - {name: a, scene: s.yaml, path: p.yaml}\n"),
                            ExitCode::DataError, "j.yaml:3:5", {"jobs[0]: missing required key 'output'"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n" + kJob + kJob), ExitCode::DataError, "j.yaml:4:12",
                            {"jobs[1].name: duplicate job name 'a'", "first given at line 3, column 12"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - {name: 'a b', scene: s, path: p, output: o.png}\n"),
-                           ExitCode::DataError, "j.yaml:3:12", {"jobs[0].name: expected a job name", "found the quoted string \"a b\""}));
+                           ExitCode::DataError, "j.yaml:3:12",
+                           {"jobs[0].name: expected a job name", "found the quoted string \"a b\""}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - {name: ../x, scene: s, path: p, output: o.png}\n"),
                            ExitCode::DataError, "j.yaml:3:12", {"jobs[0].name", "found '../x'"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\ndefaults: {widht: 3}\njobs:\n" + kJob), ExitCode::DataError,
@@ -120,23 +122,30 @@ TEST(JobsLoader, Errors) {
   EXPECT_TRUE(throws_error(bad("batch: 1\ndefaults: {output: x.png}\njobs:\n" + kJob), ExitCode::DataError,
                            "j.yaml:2:12", {"defaults: unknown key 'output'"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - {name: a, scene: s, path: p, output: o.png, sp: 2}\n"),
-                           ExitCode::DataError, "j.yaml:3:49", {"jobs[0]: unknown key 'sp'", "did you mean 'spp'?"}));
-  EXPECT_TRUE(throws_error(bad("batch: 1\ndefaults: {spp: 0}\njobs:\n" + kJob), ExitCode::DataError, "j.yaml:2:17",
-                           {"defaults.spp: expected a number of samples per pixel", "from 1 to 65536", "found '0'"}));
-  EXPECT_TRUE(throws_error(bad("batch: 1\ndefaults: {integrator: depht}\njobs:\n" + kJob), ExitCode::DataError,
-                           "j.yaml:2:24", {"defaults.integrator", "did you mean 'depth'?"}));
-  EXPECT_TRUE(throws_error(bad("batch: 1\ndefaults: {orientation: c2-spline}\njobs:\n" + kJob), ExitCode::DataError,
-                           "j.yaml:2:25", {"defaults.orientation", "not available yet"}));
+                           ExitCode::DataError, "j.yaml:3:49",
+                           {"jobs[0]: unknown key 'sp'", "did you mean 'spp'?"}));
+  EXPECT_TRUE(
+      throws_error(bad("batch: 1\ndefaults: {spp: 0}\njobs:\n" + kJob), ExitCode::DataError, "j.yaml:2:17",
+                   {"defaults.spp: expected a number of samples per pixel", "from 1 to 65536", "found '0'"}));
+  EXPECT_TRUE(throws_error(bad("batch: 1\ndefaults: {integrator: depht}\njobs:\n" + kJob),
+                           ExitCode::DataError, "j.yaml:2:24",
+                           {"defaults.integrator", "did you mean 'depth'?"}));
+  EXPECT_TRUE(throws_error(bad("batch: 1\ndefaults: {orientation: c2-spline}\njobs:\n" + kJob),
+                           ExitCode::DataError, "j.yaml:2:25",
+                           {"defaults.orientation", "not available yet"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\ndefaults: {frames: [1, 2]}\njobs:\n" + kJob), ExitCode::DataError,
-                           "j.yaml:2:20", {"defaults.frames: expected a frame range", "found a list of 2 items"}));
+                           "j.yaml:2:20",
+                           {"defaults.frames: expected a frame range", "found a list of 2 items"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\ndefaults: {png: yes}\njobs:\n" + kJob), ExitCode::DataError,
                            "j.yaml:2:17", {"defaults.png", "found 'yes'"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - {name: a, scene: '', path: p, output: o.png}\n"),
-                           ExitCode::DataError, "j.yaml:3:22", {"jobs[0].scene: expected a scene file name"}));
+                           ExitCode::DataError, "j.yaml:3:22",
+                           {"jobs[0].scene: expected a scene file name"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - {name: a, scene: s, path: [p], output: o.png}\n"),
-                           ExitCode::DataError, "j.yaml:3:31", {"jobs[0].path: expected a camera path file name"}));
-  EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - name: a\n    name: b\n"), ExitCode::DataError, "j.yaml:4:5",
-                           {"duplicate key 'name'"}));
+                           ExitCode::DataError, "j.yaml:3:31",
+                           {"jobs[0].path: expected a camera path file name"}));
+  EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - name: a\n    name: b\n"), ExitCode::DataError,
+                           "j.yaml:4:5", {"duplicate key 'name'"}));
   EXPECT_TRUE(throws_error(bad("batch: 1\njobs:\n  - a\n"), ExitCode::DataError, "j.yaml:3:5",
                            {"jobs[0]: expected a map", "found 'a'"}));
 }

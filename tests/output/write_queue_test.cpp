@@ -2,6 +2,7 @@
 // and a writer's error reaches the producer.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <set>
@@ -81,6 +82,40 @@ TEST(WriteQueue, WriterErrorReachesTheProducer) {
   // Once failed, it stays failed.
   EXPECT_THROW(queue.push(job_for(0, bad)), Error);
   EXPECT_THROW(queue.finish(), Error);
+}
+
+TEST(WriteQueue, WithAnErrorCallbackAFailedFrameDoesNotStopTheOthers) {
+  // `batch` shares one queue between jobs: one job's unwritable output must
+  // not stop the frames of another (tags say which job a frame is).
+  TempDir dir;
+  std::ofstream(dir / "blocker") << "a file where a directory should be";
+  const output::OutputPattern bad((dir / "blocker/f_####.png").string());
+  const output::OutputPattern good((dir / "good/f_####.png").string());
+  std::mutex m;
+  std::multiset<std::uint64_t> written, failed;
+  {
+    output::WriteQueue queue(
+        2, 2,
+        [&](const output::FrameWritten& w) {
+          std::lock_guard lock(m);
+          written.insert(w.tag);
+        },
+        [&](const output::FrameWritten& w, std::exception_ptr error) {
+          std::lock_guard lock(m);
+          failed.insert(w.tag);
+          EXPECT_THROW(std::rethrow_exception(error), Error);
+        });
+    for (int k = 0; k < 6; ++k) {
+      output::FrameJob job = job_for(k, k % 2 ? bad : good);
+      job.tag = k % 2 ? 7 : 3;
+      queue.push(std::move(job));
+    }
+    EXPECT_NO_THROW(queue.finish());
+    EXPECT_EQ(queue.written(), 3u);
+  }
+  EXPECT_EQ(written, (std::multiset<std::uint64_t>{3, 3, 3}));
+  EXPECT_EQ(failed, (std::multiset<std::uint64_t>{7, 7, 7}));
+  for (int k : {0, 2, 4}) EXPECT_TRUE(std::filesystem::exists(good.path(k, output::ImageFormat::Png)));
 }
 
 TEST(WriteQueue, EmptyTargetsWriteNothingButReport) {
