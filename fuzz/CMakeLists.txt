@@ -9,10 +9,13 @@
 #
 # The first corpus directory is where libFuzzer writes new inputs; the source
 # directories after it are only read.
-set(seed_dirs
+set(path_seeds
   ${PROJECT_SOURCE_DIR}/paths
   ${PROJECT_SOURCE_DIR}/tests/data/paths/good
   ${PROJECT_SOURCE_DIR}/tests/data/paths/bad)
+set(scene_seeds
+  ${PROJECT_SOURCE_DIR}/scenes
+  ${PROJECT_SOURCE_DIR}/tests/data/scenes/bad)
 
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(use_libfuzzer ON)
@@ -20,12 +23,13 @@ else()
   set(use_libfuzzer OFF)
 endif()
 
-# pathcast_fuzzer(NAME SEEDS dir...): fuzz/NAME.cpp against the io module; a
-# ctest test runs it over its seeds and its regression inputs fuzz/corpus/NAME.
+# pathcast_fuzzer(NAME SEEDS dir... [LIBS lib...]): fuzz/NAME.cpp against the
+# io module (and LIBS); a ctest test runs it over its seeds and its regression
+# inputs fuzz/corpus/NAME.
 function(pathcast_fuzzer name)
-  cmake_parse_arguments(ARG "" "" "SEEDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SEEDS;LIBS" ${ARGN})
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE pathcast_io)
+  target_link_libraries(${name} PRIVATE pathcast_io ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   if(use_libfuzzer)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
@@ -43,5 +47,7 @@ function(pathcast_fuzzer name)
   set_tests_properties(${name}_seeds PROPERTIES LABELS fuzz)
 endfunction()
 
-pathcast_fuzzer(fuzz_path_loader SEEDS ${seed_dirs})
-pathcast_fuzzer(fuzz_yaml SEEDS ${seed_dirs})
+pathcast_fuzzer(fuzz_path_loader SEEDS ${path_seeds})
+pathcast_fuzzer(fuzz_yaml SEEDS ${path_seeds} ${scene_seeds})
+# Renders what it accepts: needs the render module (Embree).
+pathcast_fuzzer(fuzz_scene_loader SEEDS ${scene_seeds} LIBS pathcast_render)

@@ -10,24 +10,28 @@
 # start where earlier ones stopped); the seeds are only read. A finding is
 # saved as build-fuzz/artifacts/NAME-crash-… (or -oom-, -timeout-, -leak-):
 # reproduce it with `build-fuzz/fuzz/NAME FILE`, and fix it with a
-# regression file (tests/data/paths/bad/ for bad input, fuzz/corpus/NAME/
-# for an accepted one).
+# regression file (tests/data/paths/bad/ or tests/data/scenes/bad/ for bad
+# input, fuzz/corpus/NAME/ for an accepted one).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 seconds=${1:-60}
 build=build-fuzz
-seeds=(paths tests/data/paths/good tests/data/paths/bad)
-declare -A dict=([fuzz_path_loader]=fuzz/dict/camera_path.dict [fuzz_yaml]=fuzz/dict/yaml.dict)
+path_seeds="paths tests/data/paths/good tests/data/paths/bad"
+scene_seeds="scenes tests/data/scenes/bad"
+declare -A dict=([fuzz_path_loader]=fuzz/dict/camera_path.dict [fuzz_yaml]=fuzz/dict/yaml.dict
+  [fuzz_scene_loader]=fuzz/dict/scene.dict)
+declare -A seeds=([fuzz_path_loader]="$path_seeds" [fuzz_yaml]="$path_seeds $scene_seeds"
+  [fuzz_scene_loader]="$scene_seeds")
 
 mkdir -p "$build/artifacts" "$build/logs"
 failed=()
-for name in fuzz_path_loader fuzz_yaml; do
+for name in fuzz_path_loader fuzz_yaml fuzz_scene_loader; do
   exe="$build/fuzz/$name"
   [ -x "$exe" ] || { echo "fuzz/run.sh: $exe not built (cmake --preset fuzz && cmake --build --preset fuzz)"; exit 2; }
   corpus="$build/corpus/$name"
   mkdir -p "$corpus"
-  extra=()
+  read -r -a extra <<<"${seeds[$name]}"
   [ -d "fuzz/corpus/$name" ] && extra+=("fuzz/corpus/$name")
   log="$build/logs/$name.log"
   echo "fuzz/run.sh: $name for ${seconds}s (log: $log)"
@@ -36,7 +40,7 @@ for name in fuzz_path_loader fuzz_yaml; do
   # sanitizer stuck reporting on a huge heap); libFuzzer stops itself.
   timeout -s KILL $((seconds + 300)) "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -malloc_limit_mb=512 -dict="${dict[$name]}" -artifact_prefix="$build/artifacts/$name-" \
-    -print_final_stats=1 "$corpus" "${seeds[@]}" "${extra[@]}" >"$log" 2>&1 || status=$?
+    -print_final_stats=1 "$corpus" "${extra[@]}" >"$log" 2>&1 || status=$?
   grep -E '^#[0-9]+.*(DONE|INITED)' "$log" | tail -1 || true
   grep -E '^stat::(number_of_executed_units|average_exec_per_sec|new_units_added|peak_rss_mb)' "$log" | tr '\n' ' '
   echo

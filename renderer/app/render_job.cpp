@@ -83,6 +83,8 @@ void check_outputs_writable(const RenderRequest& request) {
     if (fs::is_directory(*request.video, ec))
       throw Error(ExitCode::CantCreate,
                   "cannot write the video to " + request.video->string() + ": it is a directory");
+    // ffmpeg missing is found now, not after hours of frames.
+    output::check_ffmpeg(*request.video);
   }
 }
 

@@ -51,10 +51,16 @@ glm::dvec3 read_color(const YamlNode& n) {
                              "a colour component >= 0 (linear RGB, at most 1e9)"));
 }
 
-// A direction: three coordinates, not all zero.
+// A direction: three coordinates, not all zero, whose length is a positive
+// double (the renderer normalises it: a vector of denormals such as
+// [1e-200, 0, 0] has length 0 in doubles and would become NaN or a silent
+// default; from 1e-150 on its square is a normal double).
 glm::dvec3 read_direction(const YamlNode& n) {
   const glm::dvec3 d = read_point(n);
   if (d == glm::dvec3(0.0)) n.fail("expected a non-zero direction vector, found " + vec(d));
+  if (std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}) < 1e-150)
+    n.fail("expected a direction vector with a component of magnitude at least 1e-150 (a shorter one "
+           "cannot be normalised), found " + vec(d));
   return d;
 }
 
@@ -124,6 +130,16 @@ scene::Transform read_transform(const YamlNode& node, std::optional<YamlNode>& s
   return t;
 }
 
+std::string special_file_kind(const std::filesystem::file_status& status) {
+  switch (status.type()) {
+    case std::filesystem::file_type::character: return "a character device";
+    case std::filesystem::file_type::block: return "a block device";
+    case std::filesystem::file_type::fifo: return "a pipe (FIFO)";
+    case std::filesystem::file_type::socket: return "a socket";
+    default: return "a special file";
+  }
+}
+
 // The mesh path as written, resolved against the scene file's directory;
 // it must name a readable regular file (else exit 66 at the value).
 std::string resolve_mesh(const YamlNode& value, const std::filesystem::path& base) {
@@ -141,6 +157,9 @@ std::string resolve_mesh(const YamlNode& value, const std::filesystem::path& bas
     problem = "mesh file not found: " + resolved;
   else if (std::filesystem::is_directory(status))
     problem = "expected a mesh file, found a directory: " + resolved;
+  else if (!std::filesystem::is_regular_file(status))
+    // A device or a pipe: /dev/zero would feed the importer for ever.
+    problem = "expected a mesh file, found " + special_file_kind(status) + ": " + resolved;
   else if (::access(p.c_str(), R_OK) != 0)
     problem = "mesh file not readable: " + resolved;
   if (!problem.empty()) {

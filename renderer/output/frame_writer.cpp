@@ -1,5 +1,6 @@
 #include "output/frame_writer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -28,6 +29,11 @@ void check_film(const render::Film& film) {
                                         "x" + std::to_string(film.height) + " size");
   }
 }
+
+// Beauty is half: a radiance above the largest half (65504; a scene may
+// have a sky or sun far brighter) saturates to it instead of becoming +inf,
+// so no frame has a non-finite pixel (issue 7).
+half to_half(float v) { return half(std::min(v, 65504.0f)); }
 
 // Points OIIO at an in-memory sink (the "oiio:ioproxy" open hint).
 void use_memory_proxy(OIIO::ImageSpec& spec, OIIO::Filesystem::IOVecOutput& sink) {
@@ -157,8 +163,8 @@ std::vector<unsigned char> encode_exr(const render::Film& film, const FrameMetad
   std::vector<unsigned char> native(n * kPixelBytes);
   for (std::size_t i = 0; i < n; ++i) {
     unsigned char* p = &native[i * kPixelBytes];
-    const half beauty[4] = {half(film.rgba[4 * i]), half(film.rgba[4 * i + 1]), half(film.rgba[4 * i + 2]),
-                            half(film.rgba[4 * i + 3])};
+    const half beauty[4] = {to_half(film.rgba[4 * i]), to_half(film.rgba[4 * i + 1]),
+                            to_half(film.rgba[4 * i + 2]), to_half(film.rgba[4 * i + 3])};
     const float aovs[7] = {film.depth[i],      film.normal[3 * i], film.normal[3 * i + 1], film.normal[3 * i + 2],
                            film.albedo[3 * i], film.albedo[3 * i + 1], film.albedo[3 * i + 2]};
     std::memcpy(p, beauty, sizeof beauty);

@@ -9,8 +9,10 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <system_error>
 
 #include <OpenImageIO/imageio.h>
@@ -164,6 +166,32 @@ std::vector<std::string> ffmpeg_arguments(const VideoSettings& settings, int wid
   }
   args.push_back(output.string());
   return args;
+}
+
+bool ffmpeg_available(const VideoSettings& settings) {
+  const std::string& name = settings.ffmpeg;
+  if (name.empty()) return false;
+  auto executable = [](const fs::path& p) {
+    std::error_code ec;
+    return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
+  };
+  if (name.find('/') != std::string::npos) return executable(name);
+  // The search posix_spawnp does: PATH, or the system's default path when unset.
+  const char* env = std::getenv("PATH");
+  std::string path = env ? env : "/bin:/usr/bin";
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    const std::size_t end = std::min(path.find(':', start), path.size());
+    const std::string dir = path.substr(start, end - start);
+    if (executable(fs::path(dir.empty() ? "." : dir) / name)) return true;
+    start = end + 1;
+  }
+  return false;
+}
+
+void check_ffmpeg(const fs::path& output, const VideoSettings& settings) {
+  if (!ffmpeg_available(settings))
+    video_error(output, "'" + settings.ffmpeg + "' not found in PATH; install ffmpeg (with libx264) to encode videos");
 }
 
 void encode_video(const std::vector<fs::path>& frames, const fs::path& output, const VideoSettings& settings) {

@@ -29,6 +29,12 @@ struct VideoSettings {
 void encode_video(const std::vector<std::filesystem::path>& frames, const std::filesystem::path& output,
                   const VideoSettings& settings = {});
 
+// Whether settings.ffmpeg can be started (found in PATH, or the path it names
+// is an executable file); check_ffmpeg throws the exit-73 error encode_video
+// would, so a run can fail before it renders any frame (issue 7).
+bool ffmpeg_available(const VideoSettings& settings = {});
+void check_ffmpeg(const std::filesystem::path& output, const VideoSettings& settings = {});
+
 // The ffmpeg command line used for a W x H input (argv[0] included).
 std::vector<std::string> ffmpeg_arguments(const VideoSettings& settings, int width, int height,
                                           const std::filesystem::path& output);

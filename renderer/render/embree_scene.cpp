@@ -1,6 +1,6 @@
 // Build choices, pinned for determinism and speed:
-// - RTC_SCENE_FLAG_NONE: no dynamic/compact/robust variants, so every build
-//   of the same geometry takes the same code path.
+// - RTC_SCENE_FLAG_ROBUST only (no dynamic/compact variants), so every build
+//   of the same geometry takes the same code path; why robust: at the flag.
 // - RTC_BUILD_QUALITY_HIGH (SAH with spatial splits): the scene is built once
 //   and traced for many frames, so the slower build buys faster traversal.
 #include "render/embree_scene.h"
@@ -138,7 +138,10 @@ struct EmbreeScene::Impl {
       throw Error(ExitCode::Internal, "Embree was built without point geometry: spheres are not supported");
     scene = rtcNewScene(device);
     check("creating the scene");
-    rtcSetSceneFlags(scene, RTC_SCENE_FLAG_NONE);
+    // ROBUST (issue 7): without it a camera exactly on a surface sees through
+    // it (rays from a plane into it all miss: tests/render/robust_geometry_test.cpp);
+    // Embree's robust traversal also keeps rays from slipping between edges.
+    rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
     for (const auto& mesh : geometry.meshes)
       if (mesh.triangle_count() > 0) add_mesh(mesh);

@@ -71,7 +71,8 @@ void add_meshes(std::vector<TriangleMesh> meshes, const Object& object, const st
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     TriangleMesh& mesh = meshes[i];
     transform_mesh(mesh, object.transform);
-    // A transform can flatten triangles (a zero scale); count what it removes.
+    // A transform can flatten triangles (a zero scale), and single precision
+    // can merge the corners of a tiny one far out; count what it removes.
     out.degenerate_dropped += drop_degenerate_triangles(mesh);
     if (mesh.triangle_count() == 0) continue;
     if (object.color) mesh.color = *object.color;
@@ -79,7 +80,12 @@ void add_meshes(std::vector<TriangleMesh> meshes, const Object& object, const st
     out.meshes.push_back(std::move(mesh));
     ++kept;
   }
-  if (kept == 0) throw_data_error({}, name + ": the transform leaves no triangle with a non-zero area");
+  // The renderer's geometry is single precision: a shape far smaller than its
+  // distance from the origin collapses to a point as surely as a flat scale.
+  if (kept == 0)
+    throw_data_error({}, name +
+                             ": no triangle keeps a non-zero area in world space (single precision): the "
+                             "transform flattens it, or it is too small for its distance from the origin");
 }
 
 void add_sphere(Sphere sphere, const Object& object, const std::string& name, SceneGeometry& out) {

@@ -16,6 +16,8 @@
 #include <optional>
 #include <tuple>
 
+#include "scene/ply_check.h"
+
 namespace pathcast::scene {
 
 namespace {
@@ -162,11 +164,17 @@ struct Collector {
 ImportedMesh import_mesh(const std::string& path) {
   if (!std::ifstream(path, std::ios::binary))
     throw Error(ExitCode::NoInput, SourceMark{path, 0, 0}, "cannot open mesh file");
+  // Assimp's PLY reader crashes or hangs on some malformed files: check their
+  // structure first (scene/ply_check.h).
+  if (looks_like_ply(path))
+    if (const std::string problem = ply_structure_problem(path); !problem.empty())
+      fail(path, "cannot read mesh: " + problem);
   const std::lock_guard lock(import_mutex());
   const LoggerScope log;
   Assimp::Importer importer;
-  // Drop point and line primitives: they have no surface.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  // Points and lines are kept (not removed by SortByPType): the collector
+  // skips them, and a file of only lines is then "no triangles", not
+  // assimp's "No meshes remaining".
   const aiScene* scene = nullptr;
   try {
     scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType);
@@ -182,7 +190,7 @@ ImportedMesh import_mesh(const std::string& path) {
   ImportedMesh out = std::move(collector.out);
   std::erase_if(out.parts, [](const TriangleMesh& m) { return m.triangle_count() == 0; });
   if (out.parts.empty()) {
-    if (collector.triangles_seen == 0) fail(path, "the file contains no triangles");
+    if (collector.triangles_seen == 0) fail(path, "the file contains no triangles (only points or lines, or nothing)");
     fail(path, collector.triangles_seen == 1
                    ? "its only triangle has zero area"
                    : "all " + std::to_string(collector.triangles_seen) + " triangles have zero area");

@@ -150,6 +150,9 @@ TEST(SceneLoader, MissingFilesAreNoInput) {
   fs::create_directories(dir / "adir");
   EXPECT_TRUE(throws_error([&] { parse("scene: 1\nobjects:\n  - mesh: " + (dir / "adir").string() + "\n"); },
                            ExitCode::NoInput, "s.yaml:3:11", {"expected a mesh file, found a directory"}));
+  // A device is refused before any importer reads it (/dev/zero never ends).
+  EXPECT_TRUE(throws_error([&] { parse("scene: 1\nobjects:\n  - mesh: /dev/zero\n"); }, ExitCode::NoInput,
+                           "s.yaml:3:11", {"expected a mesh file, found a character device: /dev/zero"}));
 }
 
 // A mesh file that exists but does not load fails when the geometry is
@@ -194,6 +197,13 @@ const Bad kBad[] = {
     {"scene: 1\nsky: {ground: [0, -0.1, 0]}\n", "2:19", {"sky.ground[1]", "colour component >= 0", "'-0.1'"}},
     {"scene: 1\nsky: {horizon: [0, .nan, 0]}\n", "2:20", {"sky.horizon[1]", "'.nan'"}},
     {"scene: 1\nsun: {direction: [0, 0, 0]}\n", "2:18", {"sun.direction", "non-zero direction"}},
+    // A direction too short to normalise in doubles (a promise fuzz_scene_loader checks).
+    {"scene: 1\nsun: {direction: [1e-200, 0, 0]}\n",
+     "2:18",
+     {"sun.direction", "a component of magnitude at least 1e-150", "[1e-200, 0, 0]"}},
+    {"scene: 1\nobjects:\n  - plane: {normal: [0, 4.9e-324, 0]}\n",
+     "3:21",
+     {"objects[0].plane.normal", "cannot be normalised"}},
     {"scene: 1\nsun: {intensity: -1}\n", "2:18", {"sun.intensity", "an intensity >= 0", "'-1'"}},
     {"scene: 1\nsun: {colour: [1, 1, 1]}\n", "2:7", {"unknown key 'colour'", "did you mean 'color'"}},
     {"scene: 1\nrender: {width: 0}\n", "2:17", {"render.width", "from 1 to 16384", "found '0'"}},

@@ -79,6 +79,23 @@ TEST(Exr, ChannelsTypesAndValuesRoundTrip) {
   EXPECT_GT(r.pixels[(film.pixel_count() - 1) * nc + r.spec.channelindex("G")], 1.0f);
 }
 
+TEST(Exr, BeautyBeyondTheLargestHalfSaturatesInsteadOfBecomingInfinite) {
+  // A scene may have a sky of 1e9 (the loader's limit): half's largest
+  // finite value is 65504, and a frame must have no non-finite pixel.
+  TempDir dir;
+  render::Film film = testing::make_film(4, 3);
+  const float values[] = {65504.0f, 65519.0f, 65520.0f, 1e9f, 3e38f, 70000.0f};
+  for (std::size_t i = 0; i < std::size(values); ++i) film.rgba[4 * i] = values[i];
+  const auto file = dir / "bright.exr";
+  output::write_frame(film, testing::test_metadata(), {{file, output::ImageFormat::Exr}});
+  const ReadBack r = read_exr(file);
+  ASSERT_EQ(r.spec.nchannels, 11);
+  for (std::size_t i = 0; i < std::size(values); ++i)
+    EXPECT_EQ(r.pixels[i * 11 + r.spec.channelindex("R")], 65504.0f) << values[i];
+  // Below the limit nothing changes.
+  EXPECT_EQ(r.pixels[6 * 11 + r.spec.channelindex("R")], float(half(film.rgba[4 * 6])));
+}
+
 TEST(Exr, MetadataReadsBack) {
   TempDir dir;
   const output::FrameMetadata meta = testing::test_metadata(12);

@@ -7,11 +7,13 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <glm/geometric.hpp>
 #include <string>
 #include <vector>
 
 #include "scene/geometry.h"
+#include "scene/ply_check.h"
 
 namespace pathcast::scene {
 namespace {
@@ -214,6 +216,64 @@ TEST(MeshImport, IndexOutOfRangeIsADataError) {
 
 TEST(MeshImport, NonFiniteVertexIsADataError) {
   expect_data_error(write_file("nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"), "");
+}
+
+}  // namespace
+}  // namespace pathcast::scene
+
+namespace pathcast::scene {
+namespace {
+
+// Assimp 5.2's PLY reader crashed (SIGSEGV) or never returned on these
+// (found by the bad-input catalogue, tests/data/scenes/bad/mesh_ply_*.yaml);
+// scene/ply_check.h refuses them first.
+const std::string kPlyHead =
+    "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+    "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+
+std::string floats(std::initializer_list<float> v) {
+  std::string s;
+  for (float f : v) s.append(reinterpret_cast<const char*>(&f), sizeof f);
+  return s;
+}
+
+TEST(PlyCheck, ACompleteBinaryFileImports) {
+  std::string body = floats({0, 0, 0, 1, 0, 0, 0, 1, 0});
+  body += '\3';
+  for (std::int32_t i : {0, 1, 2}) body.append(reinterpret_cast<const char*>(&i), 4);
+  const std::string path = write_file("complete.ply", kPlyHead + body);
+  EXPECT_EQ(ply_structure_problem(path), "");
+  EXPECT_EQ(import_mesh(path).parts.at(0).triangle_count(), 1u);
+}
+
+TEST(PlyCheck, ABinaryBodyShorterThanItsHeaderIsRefused) {
+  // The vertices are there, the face list is cut after its length byte.
+  const std::string path = write_file("short.ply", kPlyHead + floats({0, 0, 0, 1, 0, 0, 0, 1, 0}) + "\3");
+  EXPECT_NE(ply_structure_problem(path).find("shorter than its header says (element 'face' of 1"),
+            std::string::npos);
+  expect_data_error(path, "cannot read mesh: binary PLY body shorter");
+  expect_data_error(write_file("no_vertices.ply", kPlyHead + floats({0, 0})), "element 'vertex' of 3");
+}
+
+TEST(PlyCheck, AHeaderWithoutEndHeaderIsRefusedInsteadOfHanging) {
+  expect_data_error(write_file("ascii_open.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"),
+                    "PLY header without 'end_header' (the file ends first)");
+  expect_data_error(write_file("binary_garbage.ply", "ply\nformat binary_little_endian 1.0\n\x01\x02 garbage\n"),
+                    "PLY header line 3: unexpected");
+}
+
+TEST(PlyCheck, BadHeaderLinesAndNegativeListLengths) {
+  expect_data_error(write_file("format.ply", "ply\nformat binary_middle_endian 1.0\nend_header\n"),
+                    "unknown format 'binary_middle_endian'");
+  expect_data_error(write_file("count.ply", "ply\nformat ascii 1.0\nelement vertex -3\nend_header\n"),
+                    "expected 'element NAME COUNT'");
+  expect_data_error(write_file("orphan.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n"),
+                    "a property before any element");
+  std::string head = kPlyHead;
+  head.replace(head.find("list uchar"), 10, "list char");
+  std::string body = floats({0, 0, 0, 1, 0, 0, 0, 1, 0});
+  body += static_cast<char>(-3);
+  expect_data_error(write_file("negative.ply", head + body), "a negative list length in element 'face'");
 }
 
 }  // namespace

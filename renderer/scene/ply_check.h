@@ -1,0 +1,20 @@
+// A structural check of a PLY file before assimp reads it. Assimp 5.2's PLY
+// reader crashes (SIGSEGV) on a binary file whose body is shorter than its
+// header says or whose header has no end_header, and never returns on an
+// ASCII header without end_header (found by the bad-input catalogue, issue 7).
+// The check reads the header and, for a binary body, walks every element
+// (list lengths included) against the file size; it reads no values.
+#pragma once
+
+#include <string>
+
+namespace pathcast::scene {
+
+// Whether the file starts like a PLY file ("ply" then a line end).
+bool looks_like_ply(const std::string& path);
+
+// Empty when the header is well formed and a binary body has every byte the
+// header promises; else what is wrong, for "cannot read mesh: …".
+std::string ply_structure_problem(const std::string& path);
+
+}  // namespace pathcast::scene

@@ -1,0 +1,3 @@
+scene: 1
+objects:
+  - generate: {atrium: {triangles: 5000000}}

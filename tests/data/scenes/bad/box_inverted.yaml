@@ -1,0 +1,3 @@
+scene: 1
+objects:
+  - box: {min: [0, 0, 0], max: [1, -1, 1]}

@@ -1,0 +1,2 @@
+# a scene file with nothing in it
+# (only comments)

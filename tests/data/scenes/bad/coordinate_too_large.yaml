@@ -1,0 +1,3 @@
+scene: 1
+objects:
+  - plane: {point: [0, 0, 0], size: 1e10}

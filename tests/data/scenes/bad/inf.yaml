@@ -1,0 +1,2 @@
+scene: 1
+sun: {direction: [0, -1, 0], intensity: .inf}

@@ -1,0 +1,3 @@
+scene: 1
+objects:
+  - mesh: meshes/nan_vertex.obj

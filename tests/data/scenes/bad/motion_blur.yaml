@@ -1,0 +1,2 @@
+scene: 1
+render: {shutter: 0.5}

@@ -1,0 +1,2 @@
+scene: 1
+sky: {zenith: [0.3, .nan, 0.9]}

@@ -1,0 +1,3 @@
+scene: 1
+objects:
+  - sphere: {center: [0, 1], radius: 1}

@@ -1,0 +1,3 @@
+scene: 1
+objects:
+  sphere: {radius: 1}

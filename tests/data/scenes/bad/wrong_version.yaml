@@ -1,0 +1,2 @@
+scene: 2
+objects: []
