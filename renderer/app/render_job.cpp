@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <numeric>
 #include <set>
@@ -24,10 +25,26 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Frames in flight between the renderer and the writers: enough to keep
-// both busy, few enough that memory stays a handful of films.
-constexpr std::size_t kQueueCapacity = 3;
-constexpr int kWriterThreads = 2;
+// Motion blur: the open shutter is cut into this many equal parts, and the
+// camera pose at each part's centre is taken from the continuous path once
+// per frame; a sample's hashed time picks one (render/frame_renderer.h).
+constexpr int kShutterParts = 256;
+
+// SPEC §4: the shutter is open for `shutter` of the frame interval, centred
+// on the frame time. A loop's times wrap around its seam; an open path's are
+// clamped like pose_at.
+std::vector<path::Pose> shutter_poses(const path::CameraPath& camera, double frame_time, double shutter) {
+  std::vector<path::Pose> poses;
+  if (!(shutter > 0.0)) return poses;
+  const double open = shutter / camera.fps(), period = camera.end_time() - camera.start_time();
+  for (int b = 0; b < kShutterParts; ++b) {
+    double t = frame_time + ((b + 0.5) / kShutterParts - 0.5) * open;
+    if (camera.is_loop())
+      t = camera.start_time() + std::fmod(std::fmod(t - camera.start_time(), period) + period, period);
+    poses.push_back(camera.pose_at(t));
+  }
+  return poses;
+}
 
 // The deepest ancestor of `dir` that exists (dir itself if it does).
 fs::path existing_ancestor(fs::path dir) {
@@ -108,31 +125,38 @@ std::size_t remove_stale_temporaries(const RenderRequest& request) {
   return output::remove_stale_temporaries(finals);
 }
 
+output::FrameJob render_job_frame(const render::EmbreeScene& scene, const RenderRequest& request, int k,
+                                  render::Film film) {
+  using Clock = std::chrono::steady_clock;
+  const path::Pose pose = request.camera.pose_at(request.camera.frame_time(k));
+  output::FrameJob frame;
+  frame.film = std::move(film);
+  const auto start = Clock::now();
+  const std::vector<path::Pose> shutter =
+      shutter_poses(request.camera, request.camera.frame_time(k), request.settings.shutter);
+  render::render_frame(scene, pose, request.settings, k, frame.film, {}, shutter);
+  frame.render_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  frame.metadata = output::make_frame_metadata(k, pose, std::string(path::to_string(request.camera.orientation_method())),
+                                               std::string(path::to_string(request.camera.position_method())),
+                                               PATHCAST_VERSION_STRING);
+  if (request.output) frame.targets = request.output->targets(k);
+  return frame;
+}
+
 JobResult render_frames(const render::EmbreeScene& scene, const RenderRequest& request,
                         const FramePlan& plan) {
   using Clock = std::chrono::steady_clock;
   JobResult result;
   const auto start = Clock::now();
   Progress progress(static_cast<int>(plan.to_render.size()), request.progress);
-  output::WriteQueue queue(kQueueCapacity, kWriterThreads, [&progress](const output::FrameWritten& w) {
+  output::WriteQueue queue(kWriteQueueCapacity, kWriterThreads, [&progress](const output::FrameWritten& w) {
     progress.frame_done(w.render_seconds, w.write_seconds);
   });
-  const std::string orientation(path::to_string(request.camera.orientation_method()));
-  const std::string position(path::to_string(request.camera.position_method()));
-
   for (int k : plan.to_render) {
     if ((result.stop_signal = StopOnSignals::requested()) != 0) break;
-    const path::Pose pose = request.camera.pose_at(request.camera.frame_time(k));
-    render::Film film;
-    const auto frame_start = Clock::now();
-    render::render_frame(scene, pose, request.settings, k, film);
-    const double seconds = std::chrono::duration<double>(Clock::now() - frame_start).count();
-    result.render_seconds += seconds;
-    std::vector<output::OutputTarget> targets;
-    if (request.output) targets = request.output->targets(k);
-    queue.push(std::move(film),
-               output::make_frame_metadata(k, pose, orientation, position, PATHCAST_VERSION_STRING),
-               std::move(targets), seconds);
+    output::FrameJob frame = render_job_frame(scene, request, k, queue.spare_film());
+    result.render_seconds += frame.render_seconds;
+    queue.push(std::move(frame));
     ++result.rendered;
   }
   queue.finish();  // the frames rendered are complete on disk, stop or not

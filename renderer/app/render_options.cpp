@@ -12,7 +12,7 @@ namespace pathcast::app {
 
 namespace {
 
-constexpr std::array<std::string_view, 3> kOrientations = {"slerp", "squad", "squad-uniform"};
+constexpr std::array<std::string_view, 4> kOrientations = {"slerp", "squad", "squad-uniform", "c2-spline"};
 constexpr std::array<std::string_view, 3> kPositions = {"linear", "bezier", "lagrange"};
 constexpr std::array<std::string_view, 5> kIntegrators = {"shaded", "ao", "normals", "depth", "albedo"};
 
@@ -40,8 +40,11 @@ void add_image_options(CLI::App& cli, RenderOptions& o) {
   o.spp_opt = cli.add_option("--spp", o.spp, "samples per pixel (default: the scene's render.spp)");
   cli.add_option("--integrator", o.integrator,
                  "shaded, ao, normals, depth or albedo (default: the scene's render.integrator)");
+  o.shutter_opt = cli.add_option("--shutter", o.shutter,
+                                 "motion blur: fraction of the frame interval the shutter is open, 0 to 1, "
+                                 "centred on the frame time (default: the scene's render.shutter, 0 = none)");
   cli.add_option("--orientation", o.orientation,
-                 "orientation interpolation: slerp, squad or squad-uniform (default: the path file's)");
+                 "orientation interpolation: slerp, squad, squad-uniform or c2-spline (default: the path file's)");
   cli.add_option("--position", o.position,
                  "position interpolation: linear, bezier or lagrange (default: the path file's)");
 }
@@ -71,6 +74,12 @@ scene::RenderSettings apply_image_options(const RenderOptions& o, scene::RenderS
     s.height = checked(o.height, 1, io::kMaxImageSide, "--height", "a height in pixels");
   if (o.spp_opt && o.spp_opt->count())
     s.spp = checked(o.spp, 1, io::kMaxSpp, "--spp", "a number of samples per pixel");
+  if (o.shutter_opt && o.shutter_opt->count()) {
+    if (!(o.shutter >= 0.0 && o.shutter <= 1.0))
+      throw_usage_error("--shutter: expected a fraction of the frame interval from 0 to 1, found " +
+                        std::to_string(o.shutter));
+    s.shutter = o.shutter;
+  }
   if (!o.integrator.empty()) {
     const auto integrator = scene::parse_integrator(o.integrator);
     if (!integrator) bad_name("--integrator", o.integrator, kIntegrators);
@@ -82,10 +91,6 @@ scene::RenderSettings apply_image_options(const RenderOptions& o, scene::RenderS
 std::optional<path::OrientationMethod> orientation_option(const RenderOptions& o) {
   if (o.orientation.empty()) return std::nullopt;
   if (auto m = path::parse_orientation_method(o.orientation)) return m;
-  if (o.orientation == "c2-spline")
-    throw_usage_error(
-        "--orientation: 'c2-spline' is not available yet in this version of pathcast; expected one of " +
-        io::join_names(kOrientations));
   bad_name("--orientation", o.orientation, kOrientations);
 }
 

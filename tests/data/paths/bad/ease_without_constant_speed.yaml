@@ -1,5 +1,5 @@
 camera-path: 1
-interpolation: {orientation: c2-spline}
+ease: {in: 0.5, out: 0.5}
 keys:
   - t: 0
     position: [0, 0, 0]

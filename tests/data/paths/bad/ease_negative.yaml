@@ -1,7 +1,6 @@
 camera-path: 1
-interpolation:
-  position: bezier
-  timing: constant-speed
+interpolation: {timing: constant-speed}
+ease: {in: -1}
 keys:
   - t: 0
     position: [0, 0, 0]
