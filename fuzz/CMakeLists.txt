@@ -16,6 +16,9 @@ set(path_seeds
 set(scene_seeds
   ${PROJECT_SOURCE_DIR}/scenes
   ${PROJECT_SOURCE_DIR}/tests/data/scenes/bad)
+set(jobs_seeds
+  ${PROJECT_SOURCE_DIR}/jobs
+  ${PROJECT_SOURCE_DIR}/tests/data/jobs)
 
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(use_libfuzzer ON)
@@ -51,3 +54,4 @@ pathcast_fuzzer(fuzz_path_loader SEEDS ${path_seeds})
 pathcast_fuzzer(fuzz_yaml SEEDS ${path_seeds} ${scene_seeds})
 # Renders what it accepts: needs the render module (Embree).
 pathcast_fuzzer(fuzz_scene_loader SEEDS ${scene_seeds} LIBS pathcast_render)
+pathcast_fuzzer(fuzz_jobs SEEDS ${jobs_seeds})

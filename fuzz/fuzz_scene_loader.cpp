@@ -64,7 +64,7 @@ void check_description(const sc::SceneDescription& s) {
   PATHCAST_FUZZ_CHECK(r.height >= 1 && r.height <= io::kMaxImageSide, "height");
   PATHCAST_FUZZ_CHECK(r.spp >= 1 && r.spp <= io::kMaxSpp, "spp");
   PATHCAST_FUZZ_CHECK(r.ao_samples >= 0 && r.ao_samples <= io::kMaxAoSamples, "ao_samples");
-  PATHCAST_FUZZ_CHECK(r.shutter == 0.0, "a shutter the renderer does not implement");
+  PATHCAST_FUZZ_CHECK(r.shutter >= 0.0 && r.shutter <= 1.0, "shutter outside [0, 1]");
   PATHCAST_FUZZ_CHECK(sc::parse_integrator(sc::to_string(r.integrator)) == r.integrator, "integrator");
 
   for (std::size_t i = 0; i < s.objects.size(); ++i) {

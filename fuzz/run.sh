@@ -10,7 +10,7 @@
 # start where earlier ones stopped); the seeds are only read. A finding is
 # saved as build-fuzz/artifacts/NAME-crash-… (or -oom-, -timeout-, -leak-):
 # reproduce it with `build-fuzz/fuzz/NAME FILE`, and fix it with a
-# regression file (tests/data/paths/bad/ or tests/data/scenes/bad/ for bad
+# regression file (tests/data/{paths,scenes,jobs}/bad/ for bad
 # input, fuzz/corpus/NAME/ for an accepted one).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,14 +19,15 @@ seconds=${1:-60}
 build=build-fuzz
 path_seeds="paths tests/data/paths/good tests/data/paths/bad"
 scene_seeds="scenes tests/data/scenes/bad"
+jobs_seeds="jobs tests/data/jobs"
 declare -A dict=([fuzz_path_loader]=fuzz/dict/camera_path.dict [fuzz_yaml]=fuzz/dict/yaml.dict
-  [fuzz_scene_loader]=fuzz/dict/scene.dict)
+  [fuzz_scene_loader]=fuzz/dict/scene.dict [fuzz_jobs]=fuzz/dict/jobs.dict)
 declare -A seeds=([fuzz_path_loader]="$path_seeds" [fuzz_yaml]="$path_seeds $scene_seeds"
-  [fuzz_scene_loader]="$scene_seeds")
+  [fuzz_scene_loader]="$scene_seeds" [fuzz_jobs]="$jobs_seeds")
 
 mkdir -p "$build/artifacts" "$build/logs"
 failed=()
-for name in fuzz_path_loader fuzz_yaml fuzz_scene_loader; do
+for name in fuzz_path_loader fuzz_yaml fuzz_scene_loader fuzz_jobs; do
   exe="$build/fuzz/$name"
   [ -x "$exe" ] || { echo "fuzz/run.sh: $exe not built (cmake --preset fuzz && cmake --build --preset fuzz)"; exit 2; }
   corpus="$build/corpus/$name"

@@ -1,2 +1,0 @@
-scene: 1
-render: {shutter: 0.5}
