@@ -133,13 +133,16 @@ TEST(BatchRun, AFailingVideoDoesNotStopTheOthers) {
   write_jobs(dir, kThreeJobs +
                       "  - {name: v, scene: @SRC@/scenes/primitives.yaml, "
                       "path: @SRC@/tests/data/render/short.yaml, output: out/v/f_####.png, video: v.mp4}\n");
-  // No ffmpeg on this PATH.
+  // No ffmpeg on this PATH: found before the job's first frame (nothing of
+  // it is rendered for a video that cannot be made), the other jobs go on.
   const auto r =
       run_batch_env({"batch", (dir / "jobs.yaml").string(), "--quiet"}, {{"PATH", "/nonexistent"}});
   EXPECT_EQ(r.status, 73) << r.err;
   EXPECT_NE(r.err.find("pathcast: job 'v' failed: "), std::string::npos) << r.err;
   const auto s = summary_of(dir);
-  EXPECT_EQ(s["frames"]["rendered"], 14);
+  EXPECT_EQ(s["frames"]["rendered"], 10);
+  EXPECT_EQ(s["frames"]["failed"], 4);
+  EXPECT_FALSE(fs::exists(dir / "out" / "v"));
   EXPECT_EQ(s["job_results"][3]["status"], "failed");
   EXPECT_EQ(s["job_results"][3]["video_encoded"], false);
   EXPECT_FALSE(fs::exists(dir / "v.mp4"));
