@@ -1,5 +1,8 @@
 // Robust-flag, allocation and path-evaluation sections.
+#include <time.h>
+
 #include <cmath>
+#include <utility>
 #include <cstdio>
 #include <string>
 
@@ -98,9 +101,18 @@ std::string long_path_yaml(int keys) {
 
 // Poses per second of pose_at over `count` times spread over the path by
 // a golden-ratio sequence (no cache- or branch-friendly order).
-double poses_per_second(const path::CameraPath& p, int count, double& checksum) {
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Rates per wall second and per CPU second of this thread (the latter does
+// not count time other processes took the core from it: robust to load).
+std::pair<double, double> poses_per_second(const path::CameraPath& p, int count, double& checksum) {
   const double t0 = p.start_time(), span = p.end_time() - p.start_time();
   double u = 0.0;
+  const double cpu_start = thread_cpu_seconds();
   const auto start = Clock::now();
   for (int i = 0; i < count; ++i) {
     u += 0.6180339887498949;
@@ -108,14 +120,15 @@ double poses_per_second(const path::CameraPath& p, int count, double& checksum) 
     const path::Pose pose = p.pose_at(t0 + u * span);
     checksum += pose.position.x + pose.orientation.w;
   }
-  return count / seconds_since(start);
+  const double wall = seconds_since(start);
+  return {count / wall, count / (thread_cpu_seconds() - cpu_start)};
 }
 
 }  // namespace
 
 void run_path(const Options& o) {
   std::printf("\n== path: CameraPath::pose_at on one thread, medians of %d runs ==\n", o.repeat);
-  std::printf("%-34s %6s %12s\n", "path", "keys", "Mposes/s");
+  std::printf("%-34s %6s %12s %12s\n", "path", "keys", "Mposes/s", "per_cpu_s");
   io::Diagnostics diagnostics;
   const path::PathSpec long_spec = io::parse_camera_path(long_path_yaml(1000), "long.yaml", diagnostics);
   const path::CameraPath demo = atrium_path();
@@ -132,9 +145,12 @@ void run_path(const Options& o) {
   };
   double checksum = 0.0;
   for (const Case& c : cases) {
-    std::vector<double> rates;
-    for (int r = 0; r < o.repeat; ++r) rates.push_back(poses_per_second(c.path, 2'000'000, checksum));
-    std::printf("%-34s %6d %12.2f\n", c.name.c_str(), c.keys, median(rates) / 1e6);
+    std::vector<double> wall, cpu;
+    for (int r = 0; r < o.repeat; ++r) {
+      const auto [w, c2] = poses_per_second(c.path, 2'000'000, checksum);
+      wall.push_back(w), cpu.push_back(c2);
+    }
+    std::printf("%-34s %6d %12.2f %12.2f\n", c.name.c_str(), c.keys, median(wall) / 1e6, median(cpu) / 1e6);
   }
   std::printf("(checksum %.3f)\n", checksum);
 }

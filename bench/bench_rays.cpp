@@ -43,8 +43,8 @@ double median_ratio(const std::vector<double>& reference, const std::vector<doub
 void run_rays(const Options& o) {
   std::printf("\n== rays: raw Embree loop vs pathcast, %d flythrough poses x %d rounds, medians ==\n", o.frames,
               o.repeat);
-  std::printf("%9s %10s %8s | %8s %8s %8s %6s %6s | %8s %8s %6s %8s\n", "triangles", "resolution", "build_s",
-              "raw_Mr/s", "depth", "albedo", "d/raw", "a/raw", "rawS_Mr/s", "shaded", "s/rawS", "shaded_ms");
+  std::printf("%9s %10s %8s | %8s %6s %8s %8s %6s %6s | %8s %8s %6s %8s\n", "triangles", "resolution", "build_s",
+              "raw_Mr/s", "rF/raw", "depth", "albedo", "d/raw", "a/raw", "rawS_Mr/s", "shaded", "s/rawS", "shaded_ms");
   const path::CameraPath path = atrium_path();
   const std::vector<int> frames = spread_frames(path, o.frames);
   std::vector<path::Pose> poses;
@@ -70,6 +70,12 @@ void run_rays(const Options& o) {
       std::vector<Variant> v;
       v.push_back({"raw", [&](int, const path::Pose& p) {
                      raw_frame(scene.handle(), render::PinholeCamera(p, res.width, res.height), primary_only);
+                   }});
+      render::Film raw_film(res.width, res.height);
+      RawShading with_film;
+      with_film.film = &raw_film;
+      v.push_back({"raw+film", [&](int, const path::Pose& p) {
+                     raw_frame(scene.handle(), render::PinholeCamera(p, res.width, res.height), with_film);
                    }});
       v.push_back({"depth", [&](int k, const path::Pose& p) { render::render_frame(scene, p, depth, k, film); }});
       v.push_back({"albedo", [&](int k, const path::Pose& p) { render::render_frame(scene, p, albedo, k, film); }});
@@ -98,18 +104,19 @@ void run_rays(const Options& o) {
       }
       const double n = static_cast<double>(poses.size());
       auto mrays = [](double rays, const std::vector<double>& s) { return rays / median(s) / 1e6; };
-      std::printf("%9zu %5dx%-4d %8.3f | %8.2f %8.2f %8.2f %6.3f %6.3f | %8.2f %8.2f %6.3f %8.1f%s\n",
+      std::printf("%9zu %5dx%-4d %8.3f | %8.2f %6.3f %8.2f %8.2f %6.3f %6.3f | %8.2f %8.2f %6.3f %8.1f%s\n",
                   st.triangles, res.width, res.height, st.build_seconds, mrays(primary, v[0].seconds),
-                  mrays(primary, v[1].seconds), mrays(primary, v[2].seconds),
-                  median_ratio(v[0].seconds, v[1].seconds), median_ratio(v[0].seconds, v[2].seconds),
-                  mrays(total_shaded, v[3].seconds), mrays(total_shaded, v[4].seconds),
-                  median_ratio(v[3].seconds, v[4].seconds), 1e3 * median(v[4].seconds) / n,
+                  median_ratio(v[0].seconds, v[1].seconds), mrays(primary, v[2].seconds),
+                  mrays(primary, v[3].seconds), median_ratio(v[0].seconds, v[2].seconds),
+                  median_ratio(v[0].seconds, v[3].seconds), mrays(total_shaded, v[4].seconds),
+                  mrays(total_shaded, v[5].seconds), median_ratio(v[4].seconds, v[5].seconds),
+                  1e3 * median(v[5].seconds) / n,
                   mismatched ? "  HIT COUNT MISMATCH" : "");
       std::fflush(stdout);
     }
   }
   std::printf("(Mr/s = million rays per second; depth/albedo/shaded = pathcast's renderer; x/raw = pathcast speed /"
-              " raw speed, median of per-round ratios; rawS = raw loop casting the same shadow + AO rays)\n");
+              " raw speed, median of per-round ratios; rawS = raw loop casting the same shadow + AO rays; rF = raw loop that also stores 44 B/pixel into a film)\n");
 }
 
 }  // namespace pathcast::bench

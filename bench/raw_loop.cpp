@@ -75,6 +75,18 @@ void block(RTCScene scene, const render::PinholeCamera::Basis& cam, const RawSha
 
   alignas(64) int hit[kLanes];
   for (int j = 0; j < kLanes; ++j) hit[j] = valid[j] && rh.hit.geomID[j] != RTC_INVALID_GEOMETRY_ID ? -1 : 0;
+  if (sh.film) {
+    render::Film& f = *sh.film;
+    for (int j = 0; j < kLanes; ++j) {
+      if (!valid[j]) continue;
+      const std::size_t i = f.index(bx + (j & 3), by + (j >> 2));
+      const float t = rh.ray.tfar[j];
+      f.rgba[4 * i] = f.rgba[4 * i + 1] = f.rgba[4 * i + 2] = f.rgba[4 * i + 3] = t;
+      f.depth[i] = t;
+      f.normal[3 * i] = rh.hit.Ng_x[j], f.normal[3 * i + 1] = rh.hit.Ng_y[j], f.normal[3 * i + 2] = rh.hit.Ng_z[j];
+      f.albedo[3 * i] = f.albedo[3 * i + 1] = f.albedo[3 * i + 2] = t;
+    }
+  }
   counts.primary += active_count(valid);
   const int hits = active_count(hit);
   counts.hits += hits;

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "render/camera.h"
+#include "render/film.h"
 #include "render/sky.h"
 
 namespace pathcast::bench {
@@ -27,6 +28,10 @@ struct RawShading {
   int frame = 0;         // seeds the sky-occlusion directions as pathcast does
   float extent = 1.0f;   // scene size, for the surface offset
   render::Lighting light;
+  // Diagnostic: when set (sized to the image), every primary hit's t and
+  // normal are stored into all four film buffers (44 bytes a pixel, as the
+  // renderer writes), to show what the film's memory traffic alone costs.
+  render::Film* film = nullptr;
 };
 
 // Primary rays only (shading.enabled = false), or primary rays plus, for every

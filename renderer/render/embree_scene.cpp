@@ -130,7 +130,11 @@ struct EmbreeScene::Impl {
     ++stats.spheres;
   }
 
-  void build(const scene::SceneGeometry& geometry, const EmbreeOptions& options) {
+  // `owned`: when the geometry is the constructor's own (it is then the same
+  // object), each mesh is released once Embree has its copy, so the peak
+  // during the BVH build holds one copy of the triangles, not two.
+  void build(const scene::SceneGeometry& geometry, const EmbreeOptions& options,
+             scene::SceneGeometry* owned = nullptr) {
     const auto start = std::chrono::steady_clock::now();
     open_device(options);
     if (!geometry.spheres.empty() &&
@@ -140,8 +144,10 @@ struct EmbreeScene::Impl {
     check("creating the scene");
     rtcSetSceneFlags(scene, RTC_SCENE_FLAG_NONE);
     rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
-    for (const auto& mesh : geometry.meshes)
-      if (mesh.triangle_count() > 0) add_mesh(mesh);
+    for (std::size_t i = 0; i < geometry.meshes.size(); ++i) {
+      if (geometry.meshes[i].triangle_count() > 0) add_mesh(geometry.meshes[i]);
+      if (owned) owned->meshes[i] = scene::TriangleMesh{};
+    }
     for (const auto& sphere : geometry.spheres) add_sphere(sphere);
     rtcCommitScene(scene);
     check("building the scene");
@@ -173,10 +179,10 @@ struct EmbreeScene::Impl {
 EmbreeScene::EmbreeScene(const scene::SceneDescription& description, const EmbreeOptions& options)
     : impl_(std::make_unique<Impl>()) {
   const auto start = std::chrono::steady_clock::now();
-  const scene::SceneGeometry geometry = scene::build_geometry(description);
+  scene::SceneGeometry geometry = scene::build_geometry(description);
   const double geometry_seconds = seconds_since(start);
   impl_->lighting = Lighting::from(description.sky, description.sun);
-  impl_->build(geometry, options);
+  impl_->build(geometry, options, &geometry);
   impl_->stats.geometry_seconds = geometry_seconds;
 }
 
