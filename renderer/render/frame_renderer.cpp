@@ -83,8 +83,10 @@ class FloatState {
 #endif
 };
 
-void check(bool ok, const std::string& message) {
-  if (!ok) throw Error(ExitCode::Internal, "render_frame: " + message);
+// const char*: a std::string parameter would allocate for every check of
+// every frame (measured by pathcast_bench's alloc section).
+void check(bool ok, const char* message) {
+  if (!ok) throw Error(ExitCode::Internal, std::string("render_frame: ") + message);
 }
 
 }  // namespace

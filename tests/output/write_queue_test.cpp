@@ -92,5 +92,18 @@ TEST(WriteQueue, EmptyTargetsWriteNothingButReport) {
   EXPECT_EQ(queue.written(), 1u);
 }
 
+TEST(WriteQueue, WrittenFilmsComeBackAsSparesWithTheirBuffers) {
+  output::WriteQueue queue(2, 1);
+  EXPECT_EQ(queue.spare_film().width, 0);  // nothing written yet: an empty film
+  queue.push(testing::make_film(6, 5), testing::test_metadata(), {}, 0.1);
+  queue.finish();
+  const render::Film spare = queue.spare_film();
+  EXPECT_EQ(spare.width, 6);
+  EXPECT_EQ(spare.height, 5);
+  EXPECT_EQ(spare.rgba.size(), 4u * 30u);
+  EXPECT_EQ(spare.albedo.size(), 3u * 30u);
+  EXPECT_EQ(queue.spare_film().width, 0);  // each spare is handed out once
+}
+
 }  // namespace
 }  // namespace pathcast
