@@ -90,6 +90,9 @@ int main(int argc, char** argv) {
     if (!sections.empty()) o.sections = split(sections);
   } catch (const CLI::ParseError& e) {
     return cli.exit(e);
+  } catch (const std::exception& e) {  // the probe or the PLY export failed
+    std::fprintf(stderr, "pathcast_bench: %s\n", e.what());
+    return 1;
   }
   char self[4096] = {0};
   const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
