@@ -6,6 +6,10 @@
 #
 #   fuzz/run.sh [SECONDS_EACH]      (default 60)
 #
+# The random seed is pinned (PATHCAST_FUZZ_SEED, default 1) so that a CI
+# finding reproduces run after run; set another seed, or 0 for a random one,
+# to explore further by hand.
+#
 # New inputs go to build-fuzz/corpus/NAME (kept between runs: later runs
 # start where earlier ones stopped); the seeds are only read. A finding is
 # saved as build-fuzz/artifacts/NAME-crash-… (or -oom-, -timeout-, -leak-):
@@ -39,7 +43,7 @@ for name in fuzz_path_loader fuzz_yaml fuzz_scene_loader fuzz_jobs; do
   status=0
   # The outer timeout only guards against a fuzzer that cannot stop (a
   # sanitizer stuck reporting on a huge heap); libFuzzer stops itself.
-  timeout -s KILL $((seconds + 300)) "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  timeout -s KILL $((seconds + 300)) "$exe" -max_total_time="$seconds" -seed="${PATHCAST_FUZZ_SEED:-1}" -timeout=10 -rss_limit_mb=2048 \
     -malloc_limit_mb=512 -dict="${dict[$name]}" -artifact_prefix="$build/artifacts/$name-" \
     -print_final_stats=1 "$corpus" "${extra[@]}" >"$log" 2>&1 || status=$?
   grep -E '^#[0-9]+.*(DONE|INITED)' "$log" | tail -1 || true
