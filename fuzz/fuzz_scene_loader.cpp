@@ -163,7 +163,9 @@ void check_film(const render::Film& f, const char* what) {
     }
     PATHCAST_FUZZ_CHECK(f.rgba[4 * i + 3] <= 1.0f, "coverage above 1" + at);
     const float z = f.depth[i];
-    PATHCAST_FUZZ_CHECK(!std::isnan(z) && z > 0.0f, "depth NaN or not positive" + at);
+    // 0 is a real depth: a camera exactly on a surface (the origin pose on a
+    // ground plane) hits it at distance 0 with RTC_SCENE_FLAG_ROBUST.
+    PATHCAST_FUZZ_CHECK(!std::isnan(z) && z >= 0.0f, "depth NaN or negative" + at);
     const float* n = &f.normal[3 * i];
     const float* a = &f.albedo[3 * i];
     for (int c = 0; c < 3; ++c)
