@@ -144,18 +144,20 @@ std::string resolve_mesh(const YamlNode& value, const std::filesystem::path& bas
   const bool relative = p.is_relative();
   if (relative) p = base / p;
   const std::string resolved = p.lexically_normal().string();
+  // Shown printably: a name with a newline must not break the one-line error.
+  const std::string named = shown(resolved, 1000);
   std::error_code ec;
   const auto status = std::filesystem::status(p, ec);
   std::string problem;
   if (!std::filesystem::exists(status))
-    problem = "mesh file not found: " + resolved;
+    problem = "mesh file not found: " + named;
   else if (std::filesystem::is_directory(status))
-    problem = "expected a mesh file, found a directory: " + resolved;
+    problem = "expected a mesh file, found a directory: " + named;
   else if (!std::filesystem::is_regular_file(status))
     // A device or a pipe: /dev/zero would feed the importer for ever.
-    problem = "expected a mesh file, found " + special_file_kind(status) + ": " + resolved;
+    problem = "expected a mesh file, found " + special_file_kind(status) + ": " + named;
   else if (::access(p.c_str(), R_OK) != 0)
-    problem = "mesh file not readable: " + resolved;
+    problem = "mesh file not readable: " + named;
   if (!problem.empty()) {
     if (relative) problem += " (mesh paths are relative to the scene file)";
     throw Error(ExitCode::NoInput, value.mark(), value.field() + ": " + problem);

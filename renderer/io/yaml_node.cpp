@@ -102,15 +102,17 @@ SourceMark source_mark(const std::string& file, const std::string* text, const Y
   if (m.is_null()) return {file, 0, 0};
   if (!text || m.pos < 0) return {file, m.line + 1, m.column + 1};
   std::size_t pos = static_cast<std::size_t>(m.pos);
-  int line = m.line + 1;
   if (pos > text->size()) {
     // yaml-cpp reads ahead past the end (an escape cut short by the end of
     // the file, "\U0"): report the end of the last line.
     pos = text->size();
     if (pos > 0 && (*text)[pos - 1] == '\n') --pos;
-    line = 1 + static_cast<int>(
-                   std::count(text->begin(), text->begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
   }
+  // Line and column both from the byte position: yaml-cpp's own line count
+  // can disagree with it (a second byte-order mark; found by fuzz_path_loader),
+  // and then a column would point past the end of the line it names.
+  const int line =
+      1 + static_cast<int>(std::count(text->begin(), text->begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
   const std::size_t newline = pos == 0 ? std::string::npos : text->rfind('\n', pos - 1);
   const std::size_t start = newline == std::string::npos ? 0 : newline + 1;
   int column = 1;
