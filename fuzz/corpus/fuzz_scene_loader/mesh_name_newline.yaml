@@ -1,0 +1,6 @@
+scene: 1
+objects:
+  - mesh: "F
+
+
+"
