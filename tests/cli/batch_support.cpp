@@ -49,27 +49,11 @@ bool is_frame(const fs::path& p) { return p.extension() == ".png" || p.extension
 
 pid_t spawn(const std::vector<std::string>& args, const std::string& out, const std::string& err,
             const EnvOverrides& env) {
-  const char* exe = std::getenv("PATHCAST_EXE");
-  if (!exe || !*exe) throw std::runtime_error("PATHCAST_EXE is not set (run the tests through ctest)");
-  std::vector<std::string> text{exe};
-  text.insert(text.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : text) argv.push_back(a.data());
-  argv.push_back(nullptr);
   std::vector<std::string> env_text = environment(env);
   std::vector<char*> envp;
   for (auto& e : env_text) envp.push_back(e.data());
   envp.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, exe, &actions, nullptr, argv.data(), envp.data());
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error(std::string("cannot run ") + exe);
-  return pid;
+  return spawn_pathcast(args, out, err, envp.data());
 }
 
 }  // namespace

@@ -42,29 +42,33 @@ std::string scratch_dir() {
   return scratch.dir.string();
 }
 
-RunResult run_pathcast(const std::vector<std::string>& args, const std::string& stdout_path) {
+pid_t spawn_pathcast(const std::vector<std::string>& args, const std::string& out_path,
+                     const std::string& err_path, char* const* envp) {
   const char* exe = std::getenv("PATHCAST_EXE");
   if (!exe || !*exe) throw std::runtime_error("PATHCAST_EXE is not set (run the tests through ctest)");
-  static std::atomic<int> counter{0};
-  const std::string base = scratch_dir() + "/run" + std::to_string(counter++);
-  const std::string out_path = stdout_path.empty() ? base + ".out" : stdout_path, err_path = base + ".err";
-
   std::vector<std::string> argv_text{exe};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : argv_text) argv.push_back(a.data());
   argv.push_back(nullptr);
 
-  // Output to files, not pipes: nothing can block on a full pipe.
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, exe, &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, exe, &actions, nullptr, argv.data(), envp ? envp : environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error(std::string("cannot run ") + exe);
+  return pid;
+}
+
+RunResult run_pathcast(const std::vector<std::string>& args, const std::string& stdout_path) {
+  static std::atomic<int> counter{0};
+  const std::string base = scratch_dir() + "/run" + std::to_string(counter++);
+  const std::string out_path = stdout_path.empty() ? base + ".out" : stdout_path, err_path = base + ".err";
+  const pid_t pid = spawn_pathcast(args, out_path, err_path);
   int wstatus = 0;
   while (::waitpid(pid, &wstatus, 0) < 0) {
   }

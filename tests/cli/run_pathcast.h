@@ -2,6 +2,8 @@
 // arguments and captures its exit status, stdout and stderr.
 #pragma once
 
+#include <sys/types.h>
+
 #include <string>
 #include <vector>
 
@@ -15,6 +17,12 @@ struct RunResult {
 // `stdout_path`, when given, receives stdout instead of a capture file
 // (e.g. /dev/full); `out` is then empty.
 RunResult run_pathcast(const std::vector<std::string>& args, const std::string& stdout_path = "");
+
+// Starts PATHCAST_EXE with `args`: stdin from /dev/null, stdout and stderr
+// into files (never pipes: nothing can block on a full one). `envp` null
+// means this process's environment. Returns the child's pid (not waited for).
+pid_t spawn_pathcast(const std::vector<std::string>& args, const std::string& out_path,
+                     const std::string& err_path, char* const* envp = nullptr);
 
 // Lines of `text` (without their '\n').
 std::vector<std::string> lines_of(const std::string& text);
