@@ -156,7 +156,7 @@ const std::vector<BadCase> kCases = {
     {"key_control_chars.yaml", 4, 1, {"unknown key 'keys\\x0d\\x0a'", "(did you mean 'keys'?)"}},
     {"column_after_utf8.yaml", 4, 50, {"interpolation.orientation", "found 'sqaud'"}},
     {"escape_cut_short.yaml", 4, 11, {"invalid YAML", "hex number"}},
-    {"escape_before_utf8.yaml", 4, 6, {"invalid YAML", "unknown escape character: \\xd4"}},
+    {"escape_before_utf8.yaml", 4, 8, {"invalid YAML", "unknown escape character: \\xd4"}},
 };
 
 std::string one_line_error(const pathcast::testing::RunResult& r) {
