@@ -29,6 +29,7 @@ find_package(CLI11 REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(OpenImageIO REQUIRED)
+find_package(OpenEXR 3 REQUIRED)  # EXR frames are written with it directly (renderer/output/exr_writer.h)
 find_package(assimp REQUIRED)
 find_package(Threads REQUIRED)
 

@@ -3,6 +3,7 @@
 // scene) with no output, EXR, and EXR + PNG; and what each encoder costs.
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
+#include <time.h>
 
 #include <cstdio>
 #include <cstring>
@@ -11,13 +12,25 @@
 #include "app/render_job.h"
 #include "bench_common.h"
 #include "bench_options.h"
+#include "output/exr_writer.h"
 #include "output/frame_writer.h"
+#include "output/half_convert.h"
 #include "render/embree_scene.h"
 #include "render/frame_renderer.h"
 
 namespace pathcast::bench {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+double cpu_seconds(clockid_t clock) {
+  timespec ts{};
+  clock_gettime(clock, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace
 
 void run_e2e(const Options& o) {
   const scene::SceneDescription d = atrium_scene(o.e2e_size, 1280, 720, scene::Integrator::Shaded);
@@ -31,61 +44,69 @@ void run_e2e(const Options& o) {
   struct Variant {
     const char* name;
     std::optional<output::OutputPattern> pattern;
-    std::vector<double> fps;
+    std::vector<double> fps, cpu;  // frames/s, process CPU s per frame
     double bytes = 0;
   };
   std::vector<Variant> variants;
-  variants.push_back({"render only (--no-output)", std::nullopt, {}, 0});
-  variants.push_back({"EXR", output::OutputPattern((dir / "a_####.exr").string()), {}, 0});
-  variants.push_back({"EXR + PNG", output::OutputPattern((dir / "b_####.exr").string(), true), {}, 0});
+  variants.push_back({"render only (--no-output)", std::nullopt, {}, {}, 0});
+  variants.push_back({"EXR", output::OutputPattern((dir / "a_####.exr").string()), {}, {}, 0});
+  variants.push_back({"EXR + PNG", output::OutputPattern((dir / "b_####.exr").string(), true), {}, {}, 0});
   for (int r = 0; r <= o.repeat; ++r)  // round 0 warms up
     for (Variant& v : variants) {
       app::RenderRequest request{path, d.render, spread_frames(path, o.e2e_frames), v.pattern, true, std::nullopt,
                                  app::ProgressMode::Quiet};
       const app::FramePlan plan = app::plan_frames(request);
+      const double cpu_start = cpu_seconds(CLOCK_PROCESS_CPUTIME_ID);
       const app::JobResult result = app::render_frames(scene, request, plan);
-      if (r > 0) v.fps.push_back(result.rendered / result.seconds);
+      if (r > 0) {
+        v.fps.push_back(result.rendered / result.seconds);
+        v.cpu.push_back((cpu_seconds(CLOCK_PROCESS_CPUTIME_ID) - cpu_start) / result.rendered);
+      }
       if (v.pattern && r == o.repeat) {
         for (int k : request.frames)
           for (const output::OutputTarget& t : v.pattern->targets(k)) v.bytes += fs::file_size(t.path);
         v.bytes /= static_cast<double>(request.frames.size());
       }
     }
-  std::printf("%-28s %10s %8s %10s\n", "output", "frames/s", "ratio", "MB/frame");
-  std::vector<double> base = variants[0].fps;
+  std::printf("%-28s %10s %8s %10s %12s %10s\n", "output", "frames/s", "ratio", "MB/frame", "CPU s/frame",
+              "CPU bound");
+  const std::vector<double>&base = variants[0].fps, &base_cpu = variants[0].cpu;
   for (const Variant& v : variants) {
-    std::vector<double> ratio;
-    for (std::size_t i = 0; i < v.fps.size(); ++i) ratio.push_back(v.fps[i] / base[i]);
-    std::printf("%-28s %10.2f %8.3f %10.2f\n", v.name, median(v.fps), median(ratio), v.bytes / 1e6);
+    std::vector<double> ratio, bound;
+    for (std::size_t i = 0; i < v.fps.size(); ++i) {
+      ratio.push_back(v.fps[i] / base[i]);
+      bound.push_back(base_cpu[i] / v.cpu[i]);
+    }
+    std::printf("%-28s %10.2f %8.3f %10.2f %12.3f %10.3f\n", v.name, median(v.fps), median(ratio), v.bytes / 1e6,
+                median(v.cpu), median(bound));
   }
-  std::printf("(ratio = frames/s over render-only frames/s, median of per-round ratios)\n");
+  std::printf("(ratio = frames/s over render-only frames/s, median of per-round ratios; CPU bound = render-only CPU "
+              "per frame over this row's: the ratio if every core were busy all the time)\n");
   fs::remove_all(dir);
 }
 
 namespace {
 
-// An EXR with pathcast's channel layout at a given compression, in memory.
-std::vector<unsigned char> exr_with(const render::Film& film, const std::string& compression) {
-  OIIO::ImageSpec spec(film.width, film.height, 11, OIIO::TypeDesc::FLOAT);
-  spec.channelnames = {"R", "G", "B", "A", "Z", "N.X", "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B"};
-  spec.channelformats.assign(11, OIIO::TypeDesc::FLOAT);
-  for (int c = 0; c < 4; ++c) spec.channelformats[c] = OIIO::TypeDesc::HALF;
-  spec.attribute("compression", compression);
-  std::vector<float> pixels(film.pixel_count() * 11);
-  for (std::size_t i = 0; i < film.pixel_count(); ++i) {
-    float* p = &pixels[11 * i];
-    for (int c = 0; c < 4; ++c) p[c] = film.rgba[4 * i + c];
-    p[4] = film.depth[i];
-    for (int c = 0; c < 3; ++c) p[5 + c] = film.normal[3 * i + c], p[8 + c] = film.albedo[3 * i + c];
-  }
-  std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput sink(bytes);
-  void* proxy = &sink;
-  spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-  auto out = OIIO::ImageOutput::create("exr");
-  if (!out->open("bench.exr", spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close())
-    std::fprintf(stderr, "exr %s: %s\n", compression.c_str(), out->geterror().c_str());
-  return bytes;
+// Every channel of an in-memory EXR as stored (half or float), decoded by OIIO.
+struct Decoded {
+  std::vector<std::string> names;
+  std::vector<unsigned char> pixels;  // native per-channel types
+  bool ok = false;
+};
+
+Decoded decode(std::vector<unsigned char>& bytes) {
+  Decoded d;
+  OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
+  OIIO::ImageSpec config;
+  void* proxy = &reader;
+  config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+  auto in = OIIO::ImageInput::open("bench.exr", &config);
+  if (!in) return d;
+  const OIIO::ImageSpec& spec = in->spec();
+  d.names = spec.channelnames;
+  d.pixels.resize(spec.image_bytes(true));
+  d.ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UNKNOWN, d.pixels.data());
+  return d;
 }
 
 // Whether the float channels (Z, N, albedo) read back bit for bit.
@@ -106,10 +127,14 @@ bool floats_lossless(const render::Film& film, std::vector<unsigned char>& bytes
   return true;
 }
 
+struct Timing {
+  double cpu_ms, wall_ms;  // medians; CPU = the whole process (OpenEXR/OIIO threads included)
+};
+
 }  // namespace
 
 void run_codecs(const Options& o) {
-  std::printf("\n== codecs: one shaded 1280x720 frame encoded on one thread, medians of %d ==\n", o.repeat);
+  std::printf("\n== codecs: one shaded 1280x720 frame encoded, medians of %d ==\n", o.repeat);
   const scene::SceneDescription d = atrium_scene(o.e2e_size, 1280, 720, scene::Integrator::Shaded);
   const render::EmbreeScene scene(d);
   const path::CameraPath path = atrium_path();
@@ -117,32 +142,75 @@ void run_codecs(const Options& o) {
   const path::Pose pose = path.pose_at(path.frame_time(k));
   render::Film film;
   render::render_frame(scene, pose, d.render, k, film);
-  std::printf("%-26s %9s %9s %10s\n", "encoder", "ms", "MB", "float data");
   auto time = [&](auto&& encode, std::vector<unsigned char>& bytes) {
-    std::vector<double> ms;
+    std::vector<double> cpu, wall;
     for (int r = 0; r < o.repeat; ++r) {
+      const double cpu_start = cpu_seconds(CLOCK_PROCESS_CPUTIME_ID);
       const auto start = Clock::now();
       bytes = encode();
-      ms.push_back(1e3 * seconds_since(start));
+      wall.push_back(1e3 * seconds_since(start));
+      cpu.push_back(1e3 * (cpu_seconds(CLOCK_PROCESS_CPUTIME_ID) - cpu_start));
     }
-    return median(ms);
+    return Timing{median(cpu), median(wall)};
   };
   const output::FrameMetadata meta = output::make_frame_metadata(k, pose, "squad", "bezier", "bench");
+
+  // The reference: the OIIO writer pathcast used before, whose decoded
+  // pixels every OpenEXR row must reproduce bit for bit.
+  std::vector<unsigned char> old_bytes;
+  const Timing old_t = time([&] { return output::encode_exr_oiio(film, meta); }, old_bytes);
+  const Decoded reference = decode(old_bytes);
+  std::printf("%-40s %8s %8s %7s %10s %12s\n", "encoder", "CPU ms", "wall ms", "MB", "float data", "pixels=old");
+  auto row = [&](const std::string& name, const Timing& t, std::vector<unsigned char>& bytes, bool exr) {
+    const char* same = "-";
+    if (exr) {
+      const Decoded back = decode(bytes);
+      same = back.ok && reference.ok && back.names == reference.names && back.pixels == reference.pixels ? "identical"
+                                                                                                          : "DIFFERENT";
+    }
+    std::printf("%-40s %8.1f %8.1f %7.2f %10s %12s\n", name.c_str(), t.cpu_ms, t.wall_ms, bytes.size() / 1e6,
+                exr ? (floats_lossless(film, bytes) ? "lossless" : "LOSSY") : "-", same);
+  };
+  row("old encode_exr_oiio (OIIO, zip:1)", old_t, old_bytes, true);
   std::vector<unsigned char> bytes;
-  double ms = time([&] { return output::encode_exr(film, meta); }, bytes);
-  std::printf("%-26s %9.1f %9.2f %10s\n", "pathcast encode_exr", ms, bytes.size() / 1e6,
-              floats_lossless(film, bytes) ? "lossless" : "LOSSY");
-  for (const char* c : {"none", "rle", "zips", "zip:1", "zip:4", "zip:6", "piz", "pxr24", "dwaa"}) {
-    ms = time([&] { return exr_with(film, c); }, bytes);
-    std::printf("EXR %-22s %9.1f %9.2f %10s\n", c, ms, bytes.size() / 1e6,
-                floats_lossless(film, bytes) ? "lossless" : "LOSSY");
+  row("pathcast encode_exr (OpenEXR, zip:1)", time([&] { return output::encode_exr(film, meta); }, bytes), bytes,
+      true);
+  using C = output::ExrCompression;
+  const struct {
+    const char* name;
+    output::ExrEncoding encoding;
+  } variants[] = {{"none", {C::None, 1, 0}},  {"rle", {C::Rle, 1, 0}},   {"zips:1", {C::Zips, 1, 0}},
+                  {"zip:1", {C::Zip, 1, 0}},  {"zip:2", {C::Zip, 2, 0}}, {"zip:4 (OpenEXR default)", {C::Zip, 4, 0}},
+                  {"zip:6", {C::Zip, 6, 0}},  {"piz", {C::Piz, 1, 0}},   {"zip:1, 2 OpenEXR threads", {C::Zip, 1, 2}}};
+  for (const auto& v : variants) {
+    const Timing t = time([&] { return output::encode_exr_openexr(film, meta, v.encoding); }, bytes);
+    row(std::string("OpenEXR ") + v.name, t, bytes, true);
+  }
+  std::vector<std::uint16_t> halves(film.rgba.size());
+  for (bool f16c : {false, true}) {
+    if (f16c && !output::halves_use_f16c()) continue;
+    const Timing t = time(
+        [&] {
+          (f16c ? output::floats_to_halves : output::floats_to_halves_portable)(film.rgba.data(), halves.data(),
+                                                                                 halves.size());
+          return std::vector<unsigned char>();
+        },
+        bytes);
+    row(std::string("  of which beauty float->half, ") + (f16c ? "F16C" : "portable"), t, bytes, false);
   }
   for (int level : {0, 1, 3, 6}) {
-    ms = time([&] { return output::encode_png(film, level); }, bytes);
-    std::printf("PNG zlib level %-11d %9.1f %9.2f %10s\n", level, ms, bytes.size() / 1e6, "-");
+    const Timing t = time([&] { return output::encode_png(film, level); }, bytes);
+    row("PNG zlib level " + std::to_string(level), t, bytes, false);
   }
-  std::printf("(EXR rows other than pathcast's: same channels through OIIO at that compression; OpenEXR may use "
-              "its own threads)\n");
+  const Timing srgb = time(
+      [&] {
+        const std::vector<std::uint8_t> rgb = output::to_srgb8(film.rgba.data(), film.width, film.height, 4);
+        return std::vector<unsigned char>(rgb.begin(), rgb.begin() + 1);
+      },
+      bytes);
+  row("  of which sRGB + dither (to_srgb8)", srgb, bytes, false);
+  std::printf("(all on this thread except the OIIO row, where OpenEXR may use its pool, and the 2-thread row; "
+              "pixels=old: every channel decoded bit for bit equal to the old writer's)\n");
 }
 
 }  // namespace pathcast::bench

@@ -11,6 +11,8 @@
 
 #include "base/error.h"
 #include "output/atomic_file.h"
+#include "output/exr_writer.h"
+#include "output/half_convert.h"
 
 namespace pathcast::output {
 
@@ -21,19 +23,10 @@ constexpr int kExrChannels = 11;
 const char* const kExrChannelNames[kExrChannels] = {"R",   "G",   "B",        "A",        "Z",       "N.X",
                                                     "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B"};
 
-void check_film(const render::Film& film) {
-  const std::size_t n = film.pixel_count();
-  if (film.width <= 0 || film.height <= 0 || film.rgba.size() != 4 * n || film.depth.size() != n ||
-      film.normal.size() != 3 * n || film.albedo.size() != 3 * n) {
-    throw Error(ExitCode::Internal, "frame writer: film buffers do not match its " + std::to_string(film.width) +
-                                        "x" + std::to_string(film.height) + " size");
-  }
-}
-
 // Beauty is half: a radiance above the largest half (65504; a scene may
 // have a sky or sun far brighter) saturates to it instead of becoming +inf,
 // so no frame has a non-finite pixel (issue 7).
-half to_half(float v) { return half(std::min(v, 65504.0f)); }
+half to_half(float v) { return half(std::min(v, kHalfMax)); }
 
 // Points OIIO at an in-memory sink (the "oiio:ioproxy" open hint).
 void use_memory_proxy(OIIO::ImageSpec& spec, OIIO::Filesystem::IOVecOutput& sink) {
@@ -71,6 +64,15 @@ std::uint32_t mix(std::uint32_t v) {
 }
 
 }  // namespace
+
+void check_film(const render::Film& film) {
+  const std::size_t n = film.pixel_count();
+  if (film.width <= 0 || film.height <= 0 || film.rgba.size() != 4 * n || film.depth.size() != n ||
+      film.normal.size() != 3 * n || film.albedo.size() != 3 * n) {
+    throw Error(ExitCode::Internal, "frame writer: film buffers do not match its " + std::to_string(film.width) +
+                                        "x" + std::to_string(film.height) + " size");
+  }
+}
 
 FrameMetadata make_frame_metadata(int frame, const path::Pose& pose, std::string orientation_method,
                                   std::string position_method, std::string version) {
@@ -154,6 +156,10 @@ std::vector<std::uint8_t> to_srgb8(const float* pixels, int width, int height, i
 }
 
 std::vector<unsigned char> encode_exr(const render::Film& film, const FrameMetadata& meta) {
+  return encode_exr_openexr(film, meta);
+}
+
+std::vector<unsigned char> encode_exr_oiio(const render::Film& film, const FrameMetadata& meta) {
   check_film(film);
   // Pixels in the file's native per-channel types (4 half, 7 float), so
   // OIIO need not run its generic per-value conversion (measured ~15 % of

@@ -33,6 +33,9 @@ struct FrameMetadata {
 FrameMetadata make_frame_metadata(int frame, const path::Pose& pose, std::string orientation_method,
                                   std::string position_method, std::string version);
 
+// Throws Error 70 unless the film's buffers match its width x height.
+void check_film(const render::Film& film);
+
 // The inverse of the camera-to-world transform [R(q) | p]: R^T (x - p).
 // Camera space is SPEC §2's (looks down -Z, +Y up), so Z = -z_camera.
 glm::dmat4 world_to_camera(const glm::dvec3& position, const glm::dquat& orientation);
@@ -54,8 +57,13 @@ std::vector<std::uint8_t> to_srgb8(const float* pixels, int width, int height, i
 inline constexpr int kPngCompressionLevel = 1;
 
 // EXR: half R G B A, float Z, N.X N.Y N.Z, albedo.R albedo.G albedo.B, ZIP
-// compression, the metadata of SPEC §7. Throws Error 70 if OIIO fails.
+// (zlib level 1), the metadata of SPEC §7; written with OpenEXR directly
+// (exr_writer.h). Throws Error 70 if OpenEXR fails.
 std::vector<unsigned char> encode_exr(const render::Film& film, const FrameMetadata& meta);
+// The same file content through OIIO, as pathcast wrote it before issue #6:
+// the reference that tests and pathcast_bench hold encode_exr's pixels and
+// header against. Several times slower; not used for output.
+std::vector<unsigned char> encode_exr_oiio(const render::Film& film, const FrameMetadata& meta);
 // PNG: 8-bit sRGB RGB, opaque (the sky colour is already in RGB where A = 0).
 std::vector<unsigned char> encode_png(const render::Film& film, int compression_level = kPngCompressionLevel);
 std::vector<unsigned char> encode_frame(const render::Film& film, const FrameMetadata& meta, ImageFormat format);

@@ -1,0 +1,135 @@
+#include "output/exr_writer.h"
+
+#include <cstdint>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include <Imath/ImathMatrix.h>
+#include <Imath/ImathVec.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFloatAttribute.h>
+#include <OpenEXR/ImfFloatVectorAttribute.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIO.h>
+#include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfMatrixAttribute.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfPartType.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfVecAttribute.h>
+
+#include "base/error.h"
+#include "output/half_convert.h"
+
+namespace pathcast::output {
+
+namespace {
+
+// Imf::OStream into a byte vector. OutputFile seeks back at the end to fill
+// in the table of block offsets, so writes may land before the end.
+class MemoryStream final : public Imf::OStream {
+ public:
+  explicit MemoryStream(std::vector<unsigned char>& bytes) : Imf::OStream("frame.exr"), bytes_(bytes) {}
+  void write(const char c[], int n) override {
+    const std::size_t end = pos_ + static_cast<std::size_t>(n);
+    if (end > bytes_.size()) bytes_.resize(end);
+    std::memcpy(bytes_.data() + pos_, c, static_cast<std::size_t>(n));
+    pos_ = end;
+  }
+  std::uint64_t tellp() override { return pos_; }
+  void seekp(std::uint64_t pos) override { pos_ = static_cast<std::size_t>(pos); }
+
+ private:
+  std::vector<unsigned char>& bytes_;
+  std::size_t pos_ = 0;
+};
+
+Imf::Compression to_imf(ExrCompression c) {
+  switch (c) {
+    case ExrCompression::None: return Imf::NO_COMPRESSION;
+    case ExrCompression::Rle: return Imf::RLE_COMPRESSION;
+    case ExrCompression::Zips: return Imf::ZIPS_COMPRESSION;
+    case ExrCompression::Zip: return Imf::ZIP_COMPRESSION;
+    case ExrCompression::Piz: return Imf::PIZ_COMPRESSION;
+  }
+  return Imf::ZIP_COMPRESSION;
+}
+
+// The header the OIIO writer produced, attribute for attribute: OpenEXR's
+// standard ones, "type", an empty capDate (OIIO's DateTime set empty, SPEC
+// §7: no time stamps) and pathcast's own with the same types.
+Imf::Header make_header(const render::Film& film, const FrameMetadata& meta, const ExrEncoding& encoding) {
+  Imf::Header h(film.width, film.height);
+  h.compression() = to_imf(encoding.compression);
+  h.zipCompressionLevel() = encoding.zip_level;
+  h.setType(Imf::SCANLINEIMAGE);
+  h.insert("capDate", Imf::StringAttribute(""));
+  for (const char* c : {"R", "G", "B", "A"}) h.channels().insert(c, Imf::Channel(Imf::HALF));
+  for (const char* c : {"Z", "N.X", "N.Y", "N.Z", "albedo.R", "albedo.G", "albedo.B"})
+    h.channels().insert(c, Imf::Channel(Imf::FLOAT));
+
+  h.insert("pathcast:frame", Imf::IntAttribute(meta.frame));
+  h.insert("pathcast:time", Imf::FloatAttribute(static_cast<float>(meta.time)));
+  h.insert("pathcast:position", Imf::V3fAttribute(Imath::V3f(static_cast<float>(meta.position.x),
+                                                             static_cast<float>(meta.position.y),
+                                                             static_cast<float>(meta.position.z))));
+  const glm::dquat& q = meta.orientation;
+  h.insert("pathcast:orientation", Imf::FloatVectorAttribute({static_cast<float>(q.w), static_cast<float>(q.x),
+                                                              static_cast<float>(q.y), static_cast<float>(q.z)}));
+  h.insert("pathcast:fov_deg", Imf::FloatAttribute(static_cast<float>(meta.fov_deg)));
+  // Imath matrices are row-vector (translation in the last row): element
+  // [i][j] is glm's column i, row j of the column-vector matrix.
+  const glm::dmat4 w2c = world_to_camera(meta.position, meta.orientation);
+  Imath::M44f m;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) m[i][j] = static_cast<float>(w2c[i][j]);
+  h.insert("worldToCamera", Imf::M44fAttribute(m));
+  h.insert("pathcast:orientation_method", Imf::StringAttribute(meta.orientation_method));
+  h.insert("pathcast:position_method", Imf::StringAttribute(meta.position_method));
+  h.insert("pathcast:version", Imf::StringAttribute(meta.version));
+  return h;
+}
+
+// OpenEXR only reads through a slice's pointer; its API takes char*.
+char* slice_base(const void* p) { return const_cast<char*>(static_cast<const char*>(p)); }
+
+}  // namespace
+
+std::vector<unsigned char> encode_exr_openexr(const render::Film& film, const FrameMetadata& meta,
+                                              const ExrEncoding& encoding) {
+  check_film(film);
+  const std::size_t n = film.pixel_count(), w = static_cast<std::size_t>(film.width);
+  std::vector<std::uint16_t> beauty(4 * n);
+  floats_to_halves(film.rgba.data(), beauty.data(), 4 * n);
+
+  Imf::FrameBuffer fb;
+  const char* const beauty_names[4] = {"R", "G", "B", "A"};
+  for (int c = 0; c < 4; ++c)
+    fb.insert(beauty_names[c], Imf::Slice(Imf::HALF, slice_base(beauty.data() + c), 4 * sizeof(std::uint16_t),
+                                          4 * sizeof(std::uint16_t) * w));
+  fb.insert("Z", Imf::Slice(Imf::FLOAT, slice_base(film.depth.data()), sizeof(float), sizeof(float) * w));
+  const char* const normal_names[3] = {"N.X", "N.Y", "N.Z"};
+  const char* const albedo_names[3] = {"albedo.R", "albedo.G", "albedo.B"};
+  for (int c = 0; c < 3; ++c) {
+    fb.insert(normal_names[c],
+              Imf::Slice(Imf::FLOAT, slice_base(film.normal.data() + c), 3 * sizeof(float), 3 * sizeof(float) * w));
+    fb.insert(albedo_names[c],
+              Imf::Slice(Imf::FLOAT, slice_base(film.albedo.data() + c), 3 * sizeof(float), 3 * sizeof(float) * w));
+  }
+
+  std::vector<unsigned char> bytes;
+  bytes.reserve(n * 8);  // a shaded frame compresses to ~6.5 bytes a pixel
+  try {
+    MemoryStream stream(bytes);
+    Imf::OutputFile file(stream, make_header(film, meta, encoding), encoding.threads);
+    file.setFrameBuffer(fb);
+    file.writePixels(film.height);
+  } catch (const std::exception& e) {  // Iex::BaseExc derives from std::exception
+    throw Error(ExitCode::Internal, std::string("encoding EXR in memory failed: ") + e.what());
+  }
+  return bytes;
+}
+
+}  // namespace pathcast::output
