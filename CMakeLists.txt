@@ -30,6 +30,8 @@ find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(OpenImageIO REQUIRED)
 find_package(OpenEXR 3 REQUIRED)  # EXR frames are written with it directly (renderer/output/exr_writer.h)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(libdeflate REQUIRED IMPORTED_TARGET libdeflate)  # EXR ZIP blocks (renderer/output/exr_zip.h)
 find_package(assimp REQUIRED)
 find_package(Threads REQUIRED)
 

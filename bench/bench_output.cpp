@@ -173,15 +173,24 @@ void run_codecs(const Options& o) {
   };
   row("old encode_exr_oiio (OIIO, zip:1)", old_t, old_bytes, true);
   std::vector<unsigned char> bytes;
-  row("pathcast encode_exr (OpenEXR, zip:1)", time([&] { return output::encode_exr(film, meta); }, bytes), bytes,
+  row("pathcast encode_exr (zip:1 libdeflate)", time([&] { return output::encode_exr(film, meta); }, bytes), bytes,
       true);
   using C = output::ExrCompression;
   const struct {
     const char* name;
     output::ExrEncoding encoding;
-  } variants[] = {{"none", {C::None, 1, 0}},  {"rle", {C::Rle, 1, 0}},   {"zips:1", {C::Zips, 1, 0}},
-                  {"zip:1", {C::Zip, 1, 0}},  {"zip:2", {C::Zip, 2, 0}}, {"zip:4 (OpenEXR default)", {C::Zip, 4, 0}},
-                  {"zip:6", {C::Zip, 6, 0}},  {"piz", {C::Piz, 1, 0}},   {"zip:1, 2 OpenEXR threads", {C::Zip, 1, 2}}};
+  } variants[] = {{"none", {C::None, 1, 0, false}},
+                  {"rle", {C::Rle, 1, 0, false}},
+                  {"piz", {C::Piz, 1, 0, false}},
+                  {"zips:1 zlib", {C::Zips, 1, 0, false}},
+                  {"zip:1 zlib", {C::Zip, 1, 0, false}},
+                  {"zip:4 zlib (OpenEXR default)", {C::Zip, 4, 0, false}},
+                  {"zip:1 zlib, 2 OpenEXR threads", {C::Zip, 1, 2, false}},
+                  {"zips:1 libdeflate", {C::Zips, 1, 0, true}},
+                  {"zip:1 libdeflate", {C::Zip, 1, 0, true}},
+                  {"zip:2 libdeflate", {C::Zip, 2, 0, true}},
+                  {"zip:4 libdeflate", {C::Zip, 4, 0, true}},
+                  {"zip:6 libdeflate", {C::Zip, 6, 0, true}}};
   for (const auto& v : variants) {
     const Timing t = time([&] { return output::encode_exr_openexr(film, meta, v.encoding); }, bytes);
     row(std::string("OpenEXR ") + v.name, t, bytes, true);

@@ -1,4 +1,4 @@
 # output: everything pathcast writes for a frame — EXR (OpenEXR) and PNG (OIIO) encoding,
 # atomic files, output patterns, the write queue, ffmpeg video, metrics JSON.
 pathcast_module(pathcast_output DEPS pathcast_base pathcast_path pathcast_render
-  OpenImageIO::OpenImageIO OpenEXR::OpenEXR fmt::fmt nlohmann_json::nlohmann_json)
+  OpenImageIO::OpenImageIO OpenEXR::OpenEXR PkgConfig::libdeflate fmt::fmt nlohmann_json::nlohmann_json)

@@ -1,5 +1,6 @@
 #include "output/exr_writer.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <exception>
@@ -21,6 +22,7 @@
 #include <OpenEXR/ImfVecAttribute.h>
 
 #include "base/error.h"
+#include "output/exr_zip.h"
 #include "output/half_convert.h"
 
 namespace pathcast::output {
@@ -92,6 +94,37 @@ Imf::Header make_header(const render::Film& film, const FrameMetadata& meta, con
   return h;
 }
 
+// ZIP/ZIPS with libdeflate: OpenEXR writes the header and a zeroed table
+// of block offsets (an OutputFile's constructor does, and its destructor
+// rewrites the table; no pixels are given to it); then the blocks, each
+// compressed from the frame buffer's slices in the header's channel order,
+// are appended and the table filled in.
+std::vector<unsigned char> encode_zip_with_libdeflate(const Imf::Header& header, const Imf::FrameBuffer& fb,
+                                                      const render::Film& film, const ExrEncoding& encoding) {
+  std::vector<unsigned char> bytes;
+  bytes.reserve(film.pixel_count() * 8);  // a shaded frame compresses to ~6.5 bytes a pixel
+  {
+    MemoryStream stream(bytes);
+    Imf::OutputFile file(stream, header, 0);
+  }
+  const int lines = encoding.compression == ExrCompression::Zip ? 16 : 1;
+  const std::size_t chunks = static_cast<std::size_t>((film.height + lines - 1) / lines);
+  const std::size_t table = bytes.size() - 8 * chunks;
+  if (bytes.size() < 8 * chunks || std::any_of(bytes.begin() + table, bytes.end(), [](unsigned char b) { return b; }))
+    throw Error(ExitCode::Internal, "OpenEXR wrote no empty offset table where expected");
+  std::vector<ExrChannelSource> sources;
+  for (Imf::ChannelList::ConstIterator c = header.channels().begin(); c != header.channels().end(); ++c) {
+    const Imf::Slice& s = fb[c.name()];
+    sources.push_back({reinterpret_cast<const unsigned char*>(s.base), s.xStride, s.yStride,
+                       s.type == Imf::HALF ? 2 : 4});
+  }
+  std::vector<std::uint64_t> offsets;
+  append_zip_chunks(sources, film.width, film.height, lines, encoding.zip_level, bytes, offsets);
+  for (std::size_t i = 0; i < chunks; ++i)
+    for (int b = 0; b < 8; ++b) bytes[table + 8 * i + b] = static_cast<unsigned char>(offsets[i] >> (8 * b));
+  return bytes;
+}
+
 // OpenEXR only reads through a slice's pointer; its API takes char*.
 char* slice_base(const void* p) { return const_cast<char*>(static_cast<const char*>(p)); }
 
@@ -120,10 +153,13 @@ std::vector<unsigned char> encode_exr_openexr(const render::Film& film, const Fr
   }
 
   std::vector<unsigned char> bytes;
-  bytes.reserve(n * 8);  // a shaded frame compresses to ~6.5 bytes a pixel
+  bytes.reserve(n * 8);
   try {
+    const Imf::Header header = make_header(film, meta, encoding);
+    const bool zip = encoding.compression == ExrCompression::Zip || encoding.compression == ExrCompression::Zips;
+    if (zip && encoding.libdeflate) return encode_zip_with_libdeflate(header, fb, film, encoding);
     MemoryStream stream(bytes);
-    Imf::OutputFile file(stream, make_header(film, meta, encoding), encoding.threads);
+    Imf::OutputFile file(stream, header, encoding.threads);
     file.setFrameBuffer(fb);
     file.writePixels(film.height);
   } catch (const std::exception& e) {  // Iex::BaseExc derives from std::exception

@@ -2,6 +2,8 @@
 // buffers are handed to Imf::OutputFile as strided slices, so the only copy
 // pathcast makes is the beauty's float -> half conversion; OpenEXR packs,
 // predicts and deflates each block of scan lines into an in-memory stream.
+// With ZIP, pathcast deflates the blocks itself (exr_zip.h) and OpenEXR
+// writes the header and the table of block offsets.
 // The file content is what the earlier OIIO writer produced: the same
 // channels, types, pixel bits, header attributes (names and types) and ZIP.
 #pragma once
@@ -19,10 +21,13 @@ enum class ExrCompression { None, Rle, Zips, Zip, Piz };
 
 struct ExrEncoding {
   ExrCompression compression = ExrCompression::Zip;  // 16 scan lines a block
-  int zip_level = 1;  // zlib level of Zip/Zips; 1 is the fastest (BENCHMARKS.md)
+  int zip_level = 1;  // deflate level of Zip/Zips; 1 is the fastest (BENCHMARKS.md)
   // OpenEXR worker threads for this file. 0: the calling thread does all the
   // work — the write queue already runs a writer per core (BENCHMARKS.md).
   int threads = 0;
+  // Zip/Zips blocks deflated by libdeflate (exr_zip.h) instead of OpenEXR's
+  // zlib: the same format, decoded alike, far less CPU.
+  bool libdeflate = true;
 };
 
 // Half R G B A (saturated at the largest half), float Z, N.X N.Y N.Z,

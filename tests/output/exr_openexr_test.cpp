@@ -98,14 +98,31 @@ TEST(ExrOpenExr, HeaderHasNoStampAndIsTheSameEveryTime) {
 }
 
 TEST(ExrOpenExr, EveryLosslessCompressionRoundTrips) {
+  // (the default is ZIP deflated by libdeflate; each must decode alike)
   const render::Film film = testing::make_film(33, 35);  // 35 rows: a partial last ZIP block
   const Decoded want = decode(output::encode_exr(film, testing::test_metadata()));
   using C = output::ExrCompression;
   for (C c : {C::None, C::Rle, C::Zips, C::Zip, C::Piz})
-    for (int threads : {0, 2}) {
-      const Decoded got = decode(output::encode_exr_openexr(film, testing::test_metadata(), {c, 4, threads}));
-      EXPECT_TRUE(got.pixels == want.pixels) << static_cast<int>(c) << " threads " << threads;
-    }
+    for (int threads : {0, 2})
+      for (bool libdeflate : {true, false}) {
+        const output::ExrEncoding e{c, 4, threads, libdeflate};
+        const Decoded got = decode(output::encode_exr_openexr(film, testing::test_metadata(), e));
+        EXPECT_TRUE(got.pixels == want.pixels) << static_cast<int>(c) << " threads " << threads << " " << libdeflate;
+      }
+  // libdeflate and OpenEXR's zlib: different deflate streams, the same image.
+  const output::ExrEncoding zlib{C::Zip, 1, 0, false};
+  EXPECT_NE(output::encode_exr_openexr(film, testing::test_metadata(), zlib),
+            output::encode_exr(film, testing::test_metadata()));
+}
+
+TEST(ExrOpenExr, IncompressibleBlocksAreStoredRaw) {
+  // Noise does not deflate: such blocks go in raw, as OpenEXR stores them.
+  render::Film film = testing::make_film(16, 40);
+  std::uint32_t h = 1;
+  for (float& v : film.depth) v = static_cast<float>((h = h * 1664525u + 1013904223u) >> 8);
+  for (float& v : film.normal) v = static_cast<float>((h = h * 1664525u + 1013904223u) >> 8);
+  for (float& v : film.albedo) v = static_cast<float>((h = h * 1664525u + 1013904223u) >> 8);
+  expect_same_file_content(film, testing::test_metadata());
 }
 
 // Floats whose half rounding is hard: for every sign/exponent/top-mantissa
