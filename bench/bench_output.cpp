@@ -193,7 +193,7 @@ void run_codecs(const Options& o) {
                   {"zip:6 libdeflate", {C::Zip, 6, 0, true}}};
   for (const auto& v : variants) {
     const Timing t = time([&] { return output::encode_exr_openexr(film, meta, v.encoding); }, bytes);
-    row(std::string("OpenEXR ") + v.name, t, bytes, true);
+    row(std::string("EXR ") + v.name, t, bytes, true);
   }
   std::vector<std::uint16_t> halves(film.rgba.size());
   for (bool f16c : {false, true}) {
