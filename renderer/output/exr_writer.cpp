@@ -1,11 +1,5 @@
 #include "output/exr_writer.h"
 
-#include <algorithm>
-#include <cstdint>
-#include <cstring>
-#include <exception>
-#include <string>
-
 #include <Imath/ImathMatrix.h>
 #include <Imath/ImathVec.h>
 #include <OpenEXR/ImfChannelList.h>
@@ -20,6 +14,12 @@
 #include <OpenEXR/ImfPartType.h>
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfVecAttribute.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <exception>
+#include <string>
 
 #include "base/error.h"
 #include "output/exr_zip.h"
@@ -50,11 +50,16 @@ class MemoryStream final : public Imf::OStream {
 
 Imf::Compression to_imf(ExrCompression c) {
   switch (c) {
-    case ExrCompression::None: return Imf::NO_COMPRESSION;
-    case ExrCompression::Rle: return Imf::RLE_COMPRESSION;
-    case ExrCompression::Zips: return Imf::ZIPS_COMPRESSION;
-    case ExrCompression::Zip: return Imf::ZIP_COMPRESSION;
-    case ExrCompression::Piz: return Imf::PIZ_COMPRESSION;
+    case ExrCompression::None:
+      return Imf::NO_COMPRESSION;
+    case ExrCompression::Rle:
+      return Imf::RLE_COMPRESSION;
+    case ExrCompression::Zips:
+      return Imf::ZIPS_COMPRESSION;
+    case ExrCompression::Zip:
+      return Imf::ZIP_COMPRESSION;
+    case ExrCompression::Piz:
+      return Imf::PIZ_COMPRESSION;
   }
   return Imf::ZIP_COMPRESSION;
 }
@@ -78,8 +83,9 @@ Imf::Header make_header(const render::Film& film, const FrameMetadata& meta, con
                                                              static_cast<float>(meta.position.y),
                                                              static_cast<float>(meta.position.z))));
   const glm::dquat& q = meta.orientation;
-  h.insert("pathcast:orientation", Imf::FloatVectorAttribute({static_cast<float>(q.w), static_cast<float>(q.x),
-                                                              static_cast<float>(q.y), static_cast<float>(q.z)}));
+  h.insert("pathcast:orientation",
+           Imf::FloatVectorAttribute({static_cast<float>(q.w), static_cast<float>(q.x),
+                                      static_cast<float>(q.y), static_cast<float>(q.z)}));
   h.insert("pathcast:fov_deg", Imf::FloatAttribute(static_cast<float>(meta.fov_deg)));
   // Imath matrices are row-vector (translation in the last row): element
   // [i][j] is glm's column i, row j of the column-vector matrix.
@@ -109,14 +115,15 @@ std::vector<unsigned char> encode_zip_with_libdeflate(const Imf::Header& header,
   }
   const int lines = encoding.compression == ExrCompression::Zip ? 16 : 1;
   const std::size_t chunks = static_cast<std::size_t>((film.height + lines - 1) / lines);
-  const std::size_t table = bytes.size() - 8 * chunks;
-  if (bytes.size() < 8 * chunks || std::any_of(bytes.begin() + table, bytes.end(), [](unsigned char b) { return b; }))
+  const std::size_t table = bytes.size() >= 8 * chunks ? bytes.size() - 8 * chunks : 0;
+  if (table == 0 || std::any_of(bytes.begin() + static_cast<std::ptrdiff_t>(table), bytes.end(),
+                                [](unsigned char byte) { return byte != 0; }))
     throw Error(ExitCode::Internal, "OpenEXR wrote no empty offset table where expected");
   std::vector<ExrChannelSource> sources;
   for (Imf::ChannelList::ConstIterator c = header.channels().begin(); c != header.channels().end(); ++c) {
     const Imf::Slice& s = fb[c.name()];
-    sources.push_back({reinterpret_cast<const unsigned char*>(s.base), s.xStride, s.yStride,
-                       s.type == Imf::HALF ? 2 : 4});
+    sources.push_back(
+        {reinterpret_cast<const unsigned char*>(s.base), s.xStride, s.yStride, s.type == Imf::HALF ? 2 : 4});
   }
   std::vector<std::uint64_t> offsets;
   append_zip_chunks(sources, film.width, film.height, lines, encoding.zip_level, bytes, offsets);
@@ -146,17 +153,18 @@ std::vector<unsigned char> encode_exr_openexr(const render::Film& film, const Fr
   const char* const normal_names[3] = {"N.X", "N.Y", "N.Z"};
   const char* const albedo_names[3] = {"albedo.R", "albedo.G", "albedo.B"};
   for (int c = 0; c < 3; ++c) {
-    fb.insert(normal_names[c],
-              Imf::Slice(Imf::FLOAT, slice_base(film.normal.data() + c), 3 * sizeof(float), 3 * sizeof(float) * w));
-    fb.insert(albedo_names[c],
-              Imf::Slice(Imf::FLOAT, slice_base(film.albedo.data() + c), 3 * sizeof(float), 3 * sizeof(float) * w));
+    fb.insert(normal_names[c], Imf::Slice(Imf::FLOAT, slice_base(film.normal.data() + c), 3 * sizeof(float),
+                                          3 * sizeof(float) * w));
+    fb.insert(albedo_names[c], Imf::Slice(Imf::FLOAT, slice_base(film.albedo.data() + c), 3 * sizeof(float),
+                                          3 * sizeof(float) * w));
   }
 
   std::vector<unsigned char> bytes;
   bytes.reserve(n * 8);
   try {
     const Imf::Header header = make_header(film, meta, encoding);
-    const bool zip = encoding.compression == ExrCompression::Zip || encoding.compression == ExrCompression::Zips;
+    const bool zip =
+        encoding.compression == ExrCompression::Zip || encoding.compression == ExrCompression::Zips;
     if (zip && encoding.libdeflate) return encode_zip_with_libdeflate(header, fb, film, encoding);
     MemoryStream stream(bytes);
     Imf::OutputFile file(stream, header, encoding.threads);

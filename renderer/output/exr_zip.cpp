@@ -1,12 +1,12 @@
 #include "output/exr_zip.h"
 
+#include <libdeflate.h>
+
 #include <algorithm>
 #include <bit>
 #include <cstring>
 #include <memory>
 #include <string>
-
-#include <libdeflate.h>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -41,8 +41,10 @@ void split_bytes(const unsigned char* in, std::size_t n, unsigned char* out) {
   for (; i + 32 <= n; i += 32, t1 += 16, t2 += 16) {
     const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + i));
     const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + i + 16));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(t1), _mm_packus_epi16(_mm_and_si128(a, low), _mm_and_si128(b, low)));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(t2), _mm_packus_epi16(_mm_srli_epi16(a, 8), _mm_srli_epi16(b, 8)));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(t1),
+                     _mm_packus_epi16(_mm_and_si128(a, low), _mm_and_si128(b, low)));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(t2),
+                     _mm_packus_epi16(_mm_srli_epi16(a, 8), _mm_srli_epi16(b, 8)));
   }
 #endif
   for (; i + 1 < n; i += 2) *t1++ = in[i], *t2++ = in[i + 1];
@@ -73,16 +75,19 @@ void put_u32(std::vector<unsigned char>& out, std::uint32_t v) {
 
 }  // namespace
 
-void append_zip_chunks(const std::vector<ExrChannelSource>& channels, int width, int height, int lines_per_block,
-                       int level, std::vector<unsigned char>& out, std::vector<std::uint64_t>& offsets) {
+void append_zip_chunks(const std::vector<ExrChannelSource>& channels, int width, int height,
+                       int lines_per_block, int level, std::vector<unsigned char>& out,
+                       std::vector<std::uint64_t>& offsets) {
   static_assert(std::endian::native == std::endian::little, "EXR pixel data is little endian");
   std::size_t line_bytes = 0;
   for (const ExrChannelSource& c : channels) line_bytes += static_cast<std::size_t>(width) * c.bytes;
   const std::size_t block_bytes = line_bytes * static_cast<std::size_t>(lines_per_block);
   std::vector<unsigned char> packed(block_bytes), split(block_bytes), predicted(block_bytes);
   std::vector<unsigned char> deflated(libdeflate_zlib_compress_bound(nullptr, block_bytes));
-  const std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor(libdeflate_alloc_compressor(level));
-  if (!compressor) throw Error(ExitCode::Internal, "libdeflate: no compressor at level " + std::to_string(level));
+  const std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor(
+      libdeflate_alloc_compressor(level));
+  if (!compressor)
+    throw Error(ExitCode::Internal, "libdeflate: no compressor at level " + std::to_string(level));
 
   offsets.clear();
   for (int y0 = 0; y0 < height; y0 += lines_per_block) {
@@ -95,7 +100,8 @@ void append_zip_chunks(const std::vector<ExrChannelSource>& channels, int width,
     // The transform OpenEXR's ZipCompressor applies before deflating.
     split_bytes(packed.data(), n, split.data());
     predict(split.data(), n, predicted.data());
-    const std::size_t z = libdeflate_zlib_compress(compressor.get(), predicted.data(), n, deflated.data(), n - 1);
+    const std::size_t z =
+        libdeflate_zlib_compress(compressor.get(), predicted.data(), n, deflated.data(), n - 1);
 
     offsets.push_back(out.size());
     put_u32(out, static_cast<std::uint32_t>(y0));

@@ -25,7 +25,8 @@ struct ExrChannelSource {
 // order) with `lines_per_block` scan lines per chunk (16 for ZIP, 1 for
 // ZIPS) to `out`, and writes each chunk's offset into `offsets` (one per
 // chunk, filled in order). Throws Error 70 if libdeflate fails.
-void append_zip_chunks(const std::vector<ExrChannelSource>& channels, int width, int height, int lines_per_block,
-                       int level, std::vector<unsigned char>& out, std::vector<std::uint64_t>& offsets);
+void append_zip_chunks(const std::vector<ExrChannelSource>& channels, int width, int height,
+                       int lines_per_block, int level, std::vector<unsigned char>& out,
+                       std::vector<std::uint64_t>& offsets);
 
 }  // namespace pathcast::output

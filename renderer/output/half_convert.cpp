@@ -1,8 +1,8 @@
 #include "output/half_convert.h"
 
-#include <algorithm>
-
 #include <Imath/half.h>
+
+#include <algorithm>
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>

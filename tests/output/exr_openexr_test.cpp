@@ -1,11 +1,10 @@
 // The OpenEXR writer (issue #6) against the OIIO writer it replaced: every
 // channel decodes bit for bit the same, and the header carries the same
 // attributes with the same types and values. Also the bulk half conversion.
-#include <gtest/gtest.h>
-
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/half.h>
 #include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
 #include <xmmintrin.h>
 
 #include <cstring>
@@ -68,7 +67,8 @@ TEST(ExrOpenExr, RealShadedFrameDecodesAsTheOiioWritersFrame) {
   g.meshes = scene::generate_atrium(10'000, 1);
   const render::EmbreeScene scene(g, {}, {});
   const glm::dvec3 eye(0.3, 1.6, 7.0);
-  const path::Pose pose = render::testing::pose_at(eye, render::testing::look_at(eye, {0.0, 2.5, -6.0}), 60.0);
+  const path::Pose pose =
+      render::testing::pose_at(eye, render::testing::look_at(eye, {0.0, 2.5, -6.0}), 60.0);
   render::Film film;
   render::render_frame(scene, pose, render::testing::settings(96, 54, scene::Integrator::Shaded), 3, film);
   expect_same_file_content(film, output::make_frame_metadata(3, pose, "squad", "bezier", "0.1.0"));
@@ -77,8 +77,8 @@ TEST(ExrOpenExr, RealShadedFrameDecodesAsTheOiioWritersFrame) {
 TEST(ExrOpenExr, EdgeValuesDecodeAsTheOiioWritersFrame) {
   render::Film film = testing::make_film(37, 21);  // sky with +inf Z, G above 1
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
-  const float values[] = {65504.0f, 65519.0f, 65520.0f, 1e9f, -1e9f, inf, -inf, nan, -0.0f,
-                          1e-7f,    3e-8f,    2.98e-8f, 1e-40f, -1e-40f, 6.1e-5f, 0.33333334f};
+  const float values[] = {65504.0f, 65519.0f, 65520.0f, 1e9f,     -1e9f,  inf,     -inf,    nan,
+                          -0.0f,    1e-7f,    3e-8f,    2.98e-8f, 1e-40f, -1e-40f, 6.1e-5f, 0.33333334f};
   for (std::size_t i = 0; i < std::size(values); ++i) {
     film.rgba[4 * i + (i % 4)] = values[i];
     film.depth[i + 40] = values[i];
@@ -107,7 +107,8 @@ TEST(ExrOpenExr, EveryLosslessCompressionRoundTrips) {
       for (bool libdeflate : {true, false}) {
         const output::ExrEncoding e{c, 4, threads, libdeflate};
         const Decoded got = decode(output::encode_exr_openexr(film, testing::test_metadata(), e));
-        EXPECT_TRUE(got.pixels == want.pixels) << static_cast<int>(c) << " threads " << threads << " " << libdeflate;
+        EXPECT_TRUE(got.pixels == want.pixels)
+            << static_cast<int>(c) << " threads " << threads << " " << libdeflate;
       }
   // libdeflate and OpenEXR's zlib: different deflate streams, the same image.
   const output::ExrEncoding zlib{C::Zip, 1, 0, false};
