@@ -27,6 +27,7 @@ struct EmbreeScene::Impl {
   RTCScene scene = nullptr;
   std::vector<glm::vec3> albedo;  // while building; then split into channels
   std::vector<float> albedo_r, albedo_g, albedo_b;
+  std::unique_ptr<TextureTable> textures;  // null: no textured geometry
   Lighting lighting;
   SceneStats stats;
   double extent = 1.0;
@@ -107,6 +108,7 @@ struct EmbreeScene::Impl {
     }
     std::copy(mesh.positions.begin(), mesh.positions.end(), vertices);
     std::copy(mesh.indices.begin(), mesh.indices.end(), indices);
+    if (mesh.texture) textures->add(static_cast<unsigned>(albedo.size()), mesh);
     attach(g, mesh.color);
     stats.triangles += mesh.triangle_count();
     stats.vertices += mesh.vertex_count();
@@ -147,6 +149,13 @@ struct EmbreeScene::Impl {
     // Embree's robust traversal also keeps rays from slipping between edges.
     rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+    std::size_t ids = geometry.spheres.size();  // geometry IDs are handed out in order: meshes, spheres
+    bool textured = false;
+    for (const auto& mesh : geometry.meshes) {
+      ids += mesh.triangle_count() > 0 ? 1 : 0;
+      textured |= mesh.texture != nullptr && mesh.triangle_count() > 0;
+    }
+    if (textured) textures = std::make_unique<TextureTable>(ids);
     for (std::size_t i = 0; i < geometry.meshes.size(); ++i) {
       if (geometry.meshes[i].triangle_count() > 0) add_mesh(geometry.meshes[i]);
       if (owned) owned->meshes[i] = scene::TriangleMesh{};
@@ -163,6 +172,7 @@ struct EmbreeScene::Impl {
     }
     stats.build_seconds = seconds_since(start);
     stats.geometries = geometries;
+    if (textures) stats.textures = textures->stats();
     stats.degenerate_dropped = geometry.degenerate_dropped;
     stats.memory_bytes = memory.load();
     stats.peak_memory_bytes = peak.load();
@@ -203,7 +213,7 @@ EmbreeScene& EmbreeScene::operator=(EmbreeScene&&) noexcept = default;
 RTCScene EmbreeScene::handle() const { return impl_->scene; }
 EmbreeScene::AlbedoTable EmbreeScene::albedo_table() const {
   return {impl_->albedo_r.data(), impl_->albedo_g.data(), impl_->albedo_b.data(),
-          static_cast<unsigned>(geometry_count())};
+          static_cast<unsigned>(geometry_count()), impl_->textures.get()};
 }
 std::size_t EmbreeScene::geometry_count() const { return impl_->albedo.size() - 1; }
 const Lighting& EmbreeScene::lighting() const { return impl_->lighting; }

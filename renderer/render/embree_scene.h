@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "render/sky.h"
+#include "render/texturing.h"
 #include "scene/geometry.h"
 #include "scene/scene.h"
 
@@ -31,6 +32,7 @@ struct SceneStats {
   double build_seconds = 0.0;          // Embree: buffers and BVH build (commit)
   std::int64_t memory_bytes = 0;       // Embree's own memory after the build (memory monitor)
   std::int64_t peak_memory_bytes = 0;  // its peak during the build
+  std::vector<TextureStat> textures;   // distinct base-colour textures
 };
 
 struct EmbreeOptions {
@@ -52,12 +54,15 @@ class EmbreeScene {
   RTCScene handle() const;
   // Linear RGB albedo by Embree geomID, one array per channel (so a packet
   // gathers it with vector loads), plus a zero entry at index miss_entry =
-  // geometry_count() that misses read, so lookups need no branch.
+  // geometry_count() that misses read, so lookups need no branch. With a
+  // texture, the entry is its factor; `textures` is null when no geometry
+  // has one (such scenes never reach the texturing code).
   struct AlbedoTable {
     const float* r;
     const float* g;
     const float* b;
     unsigned miss_entry;
+    const TextureTable* textures;
   };
   AlbedoTable albedo_table() const;
   std::size_t geometry_count() const;

@@ -13,6 +13,7 @@
 #include "render/camera.h"
 #include "render/embree_scene.h"
 #include "render/sky.h"
+#include "render/texturing.h"
 
 namespace pathcast::render::packet {
 
@@ -49,6 +50,39 @@ struct alignas(64) Surface {
   float ox[kLanes], oy[kLanes], oz[kLanes];  // origin for secondary rays (when asked for)
 };
 
+// The textured lanes of a traced packet: their queries (the direction
+// rebuilt exactly as trace_primary_with builds it), then one call into
+// texturing.cpp for all of them.
+template <class LaneCamera>
+inline void texture_lanes(LaneCamera lane_camera, const TextureTable& textures, const Points& points,
+                          const unsigned entry[kLanes], const RTCRayHit16& rh, Surface& s, TextureThread& thread) {
+  TextureQuery queries[kLanes];
+  int lane[kLanes];
+  int n = 0;
+  for (int j = 0; j < kLanes; ++j) {
+    if (!s.hit.lane[j] || !textures.textured(entry[j])) continue;
+    const PinholeCamera::Basis& cam = lane_camera(j);
+    const float fx = points.sx[j] * cam.two_over_width - 1.0f;
+    const float fy = 1.0f - points.sy[j] * cam.two_over_height;
+    TextureQuery& q = queries[n];
+    q.geom = entry[j], q.prim = rh.hit.primID[j];
+    q.u = rh.hit.u[j], q.v = rh.hit.v[j];
+    for (int k = 0; k < 3; ++k) {
+      q.D[k] = fx * cam.right[k] + fy * cam.up[k] + cam.forward[k];
+      q.dDdx[k] = cam.right[k] * cam.two_over_width;
+      q.dDdy[k] = -cam.up[k] * cam.two_over_height;
+    }
+    q.depth = s.depth[j];
+    q.n[0] = s.nx[j], q.n[1] = s.ny[j], q.n[2] = s.nz[j];
+    lane[n++] = j;
+  }
+  if (n == 0) return;
+  alignas(64) float r[kLanes], g[kLanes], b[kLanes];
+  for (int k = 0; k < n; ++k) r[k] = s.ar[lane[k]], g[k] = s.ag[lane[k]], b[k] = s.ab[lane[k]];
+  textures.apply(queries, n, r, g, b, thread);
+  for (int k = 0; k < n; ++k) s.ar[lane[k]] = r[k], s.ag[lane[k]] = g[k], s.ab[lane[k]] = b[k];
+}
+
 inline void fill_constant_fields(RTCRay16& ray) {
   for (int j = 0; j < kLanes; ++j) {
     ray.tnear[j] = 0.0f;
@@ -65,11 +99,13 @@ inline void fill_constant_fields(RTCRay16& ray) {
 // secondary rays, moved off the surface along the facing normal by an amount
 // that scales with the scene size `extent` and the hit's distance from the
 // world origin (float spacing grows with both). `lane_camera(j)` is lane j's
-// camera: one for the packet, or one per lane under motion blur.
+// camera: one for the packet, or one per lane under motion blur. Lanes that
+// hit a textured geometry have their albedo multiplied by the texture
+// (render/texturing.h), with `thread`'s OIIO state.
 template <class LaneCamera>
 inline void trace_primary_with(RTCScene scene, LaneCamera lane_camera, const EmbreeScene::AlbedoTable& albedo,
                                float extent, const Mask& active, const Points& points, bool origins,
-                               Surface& s) {
+                               Surface& s, TextureThread& thread) {
   alignas(64) RTCRayHit16 rh;
   alignas(64) float inv_length[kLanes];
   for (int j = 0; j < kLanes; ++j) {
@@ -119,6 +155,7 @@ inline void trace_primary_with(RTCScene scene, LaneCamera lane_camera, const Emb
   for (int j = 0; j < kLanes; ++j) s.ar[j] = albedo.r[entry[j]];  // gathers
   for (int j = 0; j < kLanes; ++j) s.ag[j] = albedo.g[entry[j]];
   for (int j = 0; j < kLanes; ++j) s.ab[j] = albedo.b[entry[j]];
+  if (albedo.textures) texture_lanes(lane_camera, *albedo.textures, points, entry, rh, s, thread);
   if (!origins) return;
   constexpr float kOffsetScale = 2e-5f;
   for (int j = 0; j < kLanes; ++j) {
@@ -133,9 +170,10 @@ inline void trace_primary_with(RTCScene scene, LaneCamera lane_camera, const Emb
 // One camera for the whole packet (the pinhole instant).
 inline void trace_primary(RTCScene scene, const PinholeCamera::Basis& cam,
                           const EmbreeScene::AlbedoTable& albedo, float extent, const Mask& active,
-                          const Points& points, bool origins, Surface& s) {
+                          const Points& points, bool origins, Surface& s, TextureThread& thread) {
   trace_primary_with(
-      scene, [&cam](int) -> const PinholeCamera::Basis& { return cam; }, albedo, extent, active, points, origins, s);
+      scene, [&cam](int) -> const PinholeCamera::Basis& { return cam; }, albedo, extent, active, points, origins, s,
+      thread);
 }
 
 // Occlusion rays from the surface origins of the active lanes along `dir`;

@@ -110,7 +110,7 @@ inline void write_beauty(const Beauty& b, float scale, Stage& stage, int sx, int
 // One 4×4 block whose top-left pixel is (bx, by), staged at (sx, sy); lanes
 // outside [x_end, y_end) are inactive.
 inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y_end, Stage& stage, int sx,
-                         int sy) {
+                         int sy, TextureThread& thread) {
   static_assert(kStage % 4 == 0, "blocks must tile the stage");
   Mask inside;
   Points centre;
@@ -132,7 +132,7 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
   // also the one beauty sample (unless under motion blur), otherwise it is
   // cast in addition.
   packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, centre,
-                        origins && c.spp == 1 && !moving, surface);
+                        origins && c.spp == 1 && !moving, surface, thread);
   write_aovs(surface, stage, sx, sy);
   if (c.spp == 1 && !moving) {
     shade_sample(c, surface, bx, by, 0, beauty);
@@ -163,9 +163,9 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
         }
         packet::trace_primary_with(
             c.scene, [&lane_camera](int j) -> const PinholeCamera::Basis& { return *lane_camera[j]; }, c.albedo,
-            c.extent, inside, points, origins, surface);
+            c.extent, inside, points, origins, surface, thread);
       } else {
-        packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, points, origins, surface);
+        packet::trace_primary(c.scene, c.camera, c.albedo, c.extent, inside, points, origins, surface, thread);
       }
       if (sample == 0) {
         shade_sample(c, surface, bx, by, sample, beauty);
@@ -184,8 +184,9 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
 template <typename Stream>
 inline void render_part(const FrameContext& c, int x0, int y0, int x1, int y1, int tx1, int ty1) {
   Stage stage;
+  TextureThread thread;  // OIIO's per-thread state, once per part (on its first textured hit)
   for (int by = y0; by < y1; by += 4)
-    for (int bx = x0; bx < x1; bx += 4) render_block(c, bx, by, tx1, ty1, stage, bx - x0, by - y0);
+    for (int bx = x0; bx < x1; bx += 4) render_block(c, bx, by, tx1, ty1, stage, bx - x0, by - y0, thread);
   Film& film = *c.film;
   const auto w = static_cast<std::size_t>(x1 - x0);
   for (int y = y0; y < y1; ++y) {

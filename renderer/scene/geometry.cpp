@@ -49,6 +49,8 @@ void validate_mesh(const TriangleMesh& mesh, const std::string& what) {
     if (!std::isfinite(mesh.positions[i]))
       throw_data_error({}, what + ": vertex " + std::to_string(i / 3) + " has a non-finite coordinate");
   const std::size_t nv = mesh.vertex_count();
+  if ((mesh.texture != nullptr) != !mesh.uvs.empty() || (mesh.texture && mesh.uvs.size() != 2 * nv))
+    throw Error(ExitCode::Internal, what + ": texture coordinates do not match the vertices");
   for (std::size_t i = 0; i < mesh.indices.size(); ++i)
     if (mesh.indices[i] >= nv)
       throw_data_error({}, what + ": triangle " + std::to_string(i / 3) + " uses vertex " +
@@ -75,7 +77,11 @@ void add_meshes(std::vector<TriangleMesh> meshes, const Object& object, const st
     // can merge the corners of a tiny one far out; count what it removes.
     out.degenerate_dropped += drop_degenerate_triangles(mesh);
     if (mesh.triangle_count() == 0) continue;
-    if (object.color) mesh.color = *object.color;
+    if (object.color) {  // the object's own colour replaces the material, texture included
+      mesh.color = *object.color;
+      mesh.texture.reset();
+      mesh.uvs.clear();
+    }
     mesh.name = meshes.size() == 1 ? name : name + "/" + (mesh.name.empty() ? std::to_string(i) : mesh.name);
     out.meshes.push_back(std::move(mesh));
     ++kept;
@@ -106,7 +112,7 @@ void build_object(const Object& object, std::size_t index, SceneGeometry& out) {
       [&](const auto& shape) {
         using T = std::decay_t<decltype(shape)>;
         if constexpr (std::is_same_v<T, MeshFile>) {
-          ImportedMesh imported = import_mesh(shape.path);
+          ImportedMesh imported = import_mesh(shape.path, /*textures=*/!object.color);
           out.degenerate_dropped += imported.degenerate_dropped;
           add_meshes(std::move(imported.parts), object, name, out);
         } else if constexpr (std::is_same_v<T, SphereShape>) {

@@ -5,10 +5,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <glm/vec3.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "scene/scene.h"
+#include "scene/texture_image.h"
 
 namespace pathcast::scene {
 
@@ -16,7 +18,12 @@ struct TriangleMesh {
   std::string name;
   std::vector<float> positions;        // x y z per vertex
   std::vector<std::uint32_t> indices;  // 3 per triangle, counter-clockwise = front
-  glm::dvec3 color = kDefaultColor;    // linear RGB
+  glm::dvec3 color = kDefaultColor;    // linear RGB; with a texture, the factor it is multiplied by
+  // Base-colour texture (none: untextured) and its coordinates, u v per
+  // vertex, OpenGL convention (v = 0 at the image's bottom row); uvs is
+  // empty exactly when texture is null.
+  std::shared_ptr<const TextureImage> texture;
+  std::vector<float> uvs;
 
   std::size_t vertex_count() const { return positions.size() / 3; }
   std::size_t triangle_count() const { return indices.size() / 3; }

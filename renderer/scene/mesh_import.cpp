@@ -16,6 +16,7 @@
 #include <optional>
 #include <tuple>
 
+#include "scene/material.h"
 #include "scene/ply_check.h"
 
 namespace pathcast::scene {
@@ -30,24 +31,6 @@ glm::dmat4 to_glm(const aiMatrix4x4& m) {
   // aiMatrix4x4 is row-major (a1..a4 is the first row); glm is column-major.
   return glm::dmat4(m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3, m.a4, m.b4, m.c4,
                     m.d4);
-}
-
-// The material's own colour, or nothing for assimp's stand-in material.
-std::optional<glm::dvec3> material_color(const aiScene& scene, unsigned index) {
-  if (index >= scene.mNumMaterials) return std::nullopt;
-  const aiMaterial& material = *scene.mMaterials[index];
-  aiString name;
-  if (material.Get(AI_MATKEY_NAME, name) == AI_SUCCESS &&
-      std::string(name.C_Str()) == AI_DEFAULT_MATERIAL_NAME)
-    return std::nullopt;
-  aiColor4D c;
-  // glTF keeps its colour as the PBR base colour; the other formats as diffuse.
-  if (material.Get(AI_MATKEY_BASE_COLOR, c) != AI_SUCCESS &&
-      material.Get(AI_MATKEY_COLOR_DIFFUSE, c) != AI_SUCCESS)
-    return std::nullopt;
-  const glm::dvec3 rgb(c.r, c.g, c.b);
-  if (!std::isfinite(rgb.x) || !std::isfinite(rgb.y) || !std::isfinite(rgb.z)) return std::nullopt;
-  return glm::max(rgb, glm::dvec3(0.0));
 }
 
 // Some importers report a broken file only in the log and carry on (the OFF
@@ -93,25 +76,48 @@ class LoggerScope {
 struct Collector {
   const aiScene& scene;
   const std::string& path;
-  std::map<std::tuple<double, double, double>, std::size_t> part_of_color;
+  bool textures;
+  std::map<std::tuple<double, double, double, const TextureImage*>, std::size_t> part_of_look;
+  std::map<unsigned, MaterialLook> looks;  // by material index: each read (and its texture decoded) once
   ImportedMesh out;
   std::size_t triangles_seen = 0;
 
-  TriangleMesh& part_for(const glm::dvec3& color) {
-    const auto key = std::make_tuple(color.x, color.y, color.z);
-    auto it = part_of_color.find(key);
-    if (it == part_of_color.end()) {
-      it = part_of_color.emplace(key, out.parts.size()).first;
+  TriangleMesh& part_for(const MaterialLook& look) {
+    const auto key = std::make_tuple(look.color.x, look.color.y, look.color.z, look.texture.get());
+    auto it = part_of_look.find(key);
+    if (it == part_of_look.end()) {
+      it = part_of_look.emplace(key, out.parts.size()).first;
       out.parts.emplace_back();
-      out.parts.back().color = color;
+      out.parts.back().color = look.color;
+      out.parts.back().texture = look.texture;
     }
     return out.parts[it->second];
   }
 
+  const MaterialLook& look_of(unsigned material) {
+    auto it = looks.find(material);
+    if (it == looks.end()) it = looks.emplace(material, material_look(scene, material, path, textures)).first;
+    return it->second;
+  }
+
+  // Channel 0 as (u, v) per vertex; a textured mesh must have it.
+  void add_uvs(const aiMesh& mesh, const std::string& what, TriangleMesh& part) {
+    if (!mesh.HasTextureCoords(0))
+      fail(path, what + ": its material has a base-colour texture, but the mesh has no texture coordinates");
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D& t = mesh.mTextureCoords[0][v];
+      if (!std::isfinite(t.x) || !std::isfinite(t.y))
+        fail(path, what + ": vertex " + std::to_string(v) + " has a non-finite texture coordinate");
+      part.uvs.push_back(t.x);
+      part.uvs.push_back(t.y);
+    }
+  }
+
   void add_mesh(const aiMesh& mesh, const glm::dmat4& to_world, unsigned mesh_index) {
     const std::string what = "mesh " + std::to_string(mesh_index);
-    TriangleMesh& part = part_for(material_color(scene, mesh.mMaterialIndex).value_or(kDefaultColor));
+    TriangleMesh& part = part_for(look_of(mesh.mMaterialIndex));
     const std::size_t base = part.vertex_count();
+    if (part.texture) add_uvs(mesh, what, part);
     if (base + mesh.mNumVertices > std::numeric_limits<std::uint32_t>::max())
       fail(path, "more vertices than 32-bit indices can address");
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
@@ -161,7 +167,7 @@ struct Collector {
 
 }  // namespace
 
-ImportedMesh import_mesh(const std::string& path) {
+ImportedMesh import_mesh(const std::string& path, bool textures) {
   if (!std::ifstream(path, std::ios::binary))
     throw Error(ExitCode::NoInput, SourceMark{path, 0, 0}, "cannot open mesh file");
   // Assimp's PLY reader crashes or hangs on some malformed files: check their
@@ -185,7 +191,7 @@ ImportedMesh import_mesh(const std::string& path) {
   if (!log.errors().empty()) fail(path, "cannot read mesh: " + log.errors().front());
   if (scene->mRootNode == nullptr || scene->mNumMeshes == 0) fail(path, "the file contains no mesh");
 
-  Collector collector{*scene, path, {}, {}};
+  Collector collector{*scene, path, textures, {}, {}, {}};
   collector.visit(*scene->mRootNode, glm::dmat4(1.0), 0);
   ImportedMesh out = std::move(collector.out);
   std::erase_if(out.parts, [](const TriangleMesh& m) { return m.triangle_count() == 0; });

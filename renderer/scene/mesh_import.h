@@ -11,7 +11,8 @@ namespace pathcast::scene {
 
 struct ImportedMesh {
   // The file's meshes, triangulated, node transforms applied, joined into one
-  // part per distinct diffuse colour (so each keeps its material's colour).
+  // part per distinct material colour and base-colour texture (so each keeps
+  // its material's look).
   std::vector<TriangleMesh> parts;
   std::size_t degenerate_dropped = 0;  // zero-area triangles removed
 };
@@ -20,6 +21,14 @@ struct ImportedMesh {
 // assimp cannot read, an index out of range, a non-finite vertex or a mesh
 // with no triangle of non-zero area is Error(DataError). The caller adds the
 // place in the scene file.
-ImportedMesh import_mesh(const std::string& path);
+//
+// With `textures`, each material's base-colour texture is read (glTF
+// baseColorTexture, else the diffuse map: OBJ map_Kd), relative to the mesh
+// file, with the meshes' first UV channel; scene/texture_image.h decodes it.
+// A texture file that is missing or unreadable is Error(NoInput), one that
+// cannot be decoded, or a textured mesh without UVs, Error(DataError); both
+// name the mesh file and the texture. Without `textures` (the object has its
+// own `color`) materials give no texture and no error.
+ImportedMesh import_mesh(const std::string& path, bool textures = true);
 
 }  // namespace pathcast::scene
