@@ -1,6 +1,6 @@
 // pathcast info SCENE: what a scene builds into — triangles, spheres,
 // bounds, how long the geometry and the BVH take to build, and Embree's
-// memory (SPEC §8). Builds the scene exactly as `render` does, so it also
+// memory (SPEC §8), and the base-colour textures its meshes use. Builds the scene exactly as `render` does, so it also
 // checks a scene (meshes included) without rendering anything.
 #include <cstdio>
 #include <memory>
@@ -57,6 +57,14 @@ int run_info(const InfoOptions& o) {
     std::printf("bounds       min [%.4g, %.4g, %.4g]  max [%.4g, %.4g, %.4g]  size %.4g x %.4g x %.4g\n",
                 s.bounds_min.x, s.bounds_min.y, s.bounds_min.z, s.bounds_max.x, s.bounds_max.y,
                 s.bounds_max.z, size.x, size.y, size.z);
+  }
+  if (!s.textures.empty()) {
+    std::size_t bytes = 0;
+    for (const render::TextureStat& t : s.textures) bytes += t.bytes;
+    std::printf("textures     %zu (%s decoded, linear half-float MIP chains)\n", s.textures.size(), mib(bytes).c_str());
+    for (const render::TextureStat& t : s.textures)
+      std::printf("  %s  %dx%d, %d levels, %d channels %s%s\n", t.name.c_str(), t.width, t.height, t.levels,
+                  t.source_channels, t.source_type.c_str(), t.srgb ? " sRGB" : " linear");
   }
   std::printf("geometry     %.3f s (mesh import, generators, transforms)\n", s.geometry_seconds);
   std::printf("bvh build    %.3f s\n", s.build_seconds);

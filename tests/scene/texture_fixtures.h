@@ -102,7 +102,7 @@ inline void write_gltf_quad(const std::filesystem::path& dir, const std::string&
                                         f + R"(, 1]}}],
   "textures": [{"source": 0}],
   "images": [{"uri": ")" + image_uri + R"("}],
-  "buffers": [{"uri": "quad.bin", "byteLength": 68}],
+  "buffers": [{"uri": "quad.bin", "byteLength": 92}],
   "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 32},
                   {"buffer": 0, "byteOffset": 80, "byteLength": 12}],
   "accessors": [
