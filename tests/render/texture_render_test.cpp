@@ -98,15 +98,18 @@ TEST(TextureRender, ShadedBeautyIsTheTextureTimesTheLight) {
   const Film albedo = render_quad(scene, scene::Integrator::Albedo);
   const Film shaded = render_quad(scene, scene::Integrator::Shaded);
   // No sky rays (ao_samples 0) and a flat quad: the sun light is the same at
-  // every pixel, so beauty / albedo is one constant.
-  const std::size_t first = shaded.index(22, 22);
-  const double light = shaded.rgba[4 * first] / albedo.albedo[3 * first];
-  EXPECT_GT(light, 0.0);
+  // every pixel, so beauty / albedo is one constant per channel.
+  const std::size_t first = shaded.index(22 + 27, 22 + 27);  // texel (3, 3): no channel is 0
+  double light[3];
+  for (int c = 0; c < 3; ++c) light[c] = shaded.rgba[4 * first + c] / albedo.albedo[3 * first + c];
+  EXPECT_GT(light[0], 0.0);
   for (int j = 0; j < kSide; ++j)
     for (int i = 0; i < kSide; ++i) {
       const std::size_t p = shaded.index(22 + 9 * i, 22 + 9 * j);
-      EXPECT_NEAR(shaded.rgba[4 * p], light * albedo.albedo[3 * p], 1e-5);
-      EXPECT_NEAR(shaded.rgba[4 * p + 1] / light, linear_texel(i, j)[1], 2e-3);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(shaded.rgba[4 * p + c], light[c] * albedo.albedo[3 * p + c], 1e-5);
+        EXPECT_NEAR(shaded.rgba[4 * p + c] / light[c], linear_texel(i, j)[c], 2e-3);
+      }
     }
 }
 
