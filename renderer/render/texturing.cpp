@@ -47,7 +47,8 @@ class MemoryTextureInput final : public OIIO::ImageInput {
   int current_subimage() const override { return 0; }
   int current_miplevel() const override { return level_; }
   bool seek_subimage(int subimage, int miplevel) override {
-    if (image_ == nullptr || subimage != 0 || miplevel < 0 || miplevel >= static_cast<int>(image_->levels.size()))
+    if (image_ == nullptr || subimage != 0 || miplevel < 0 ||
+        miplevel >= static_cast<int>(image_->levels.size()))
       return false;
     level_ = miplevel;
     const TextureImage::Level& l = image_->levels[miplevel];
@@ -82,7 +83,8 @@ class MemoryTextureInput final : public OIIO::ImageInput {
 
  private:
   const TextureImage::Level* level_of(int subimage, int miplevel) const {
-    if (image_ == nullptr || subimage != 0 || miplevel < 0 || miplevel >= static_cast<int>(image_->levels.size()))
+    if (image_ == nullptr || subimage != 0 || miplevel < 0 ||
+        miplevel >= static_cast<int>(image_->levels.size()))
       return nullptr;
     return &image_->levels[miplevel];
   }

@@ -27,11 +27,11 @@ namespace pathcast::render {
 // One textured lane of a primary packet.
 struct TextureQuery {
   unsigned geom, prim;
-  float u, v;               // Embree's barycentrics: P = (1 − u − v)·p0 + u·p1 + v·p2
-  float D[3];               // the unnormalised ray direction (forward component 1): P = origin + depth·D
-  float depth;              // view depth of the hit
-  float n[3];               // surface normal, unit
-  float dDdx[3], dDdy[3];   // change of D one pixel right / down
+  float u, v;              // Embree's barycentrics: P = (1 − u − v)·p0 + u·p1 + v·p2
+  float D[3];              // the unnormalised ray direction (forward component 1): P = origin + depth·D
+  float depth;             // view depth of the hit
+  float n[3];              // surface normal, unit
+  float dDdx[3], dDdy[3];  // change of D one pixel right / down
 };
 
 // Per render thread: OIIO's per-thread state, fetched on the first lookup
@@ -65,13 +65,14 @@ class TextureTable {
 
   bool textured(unsigned geom) const { return flags_[geom] != 0; }
   // Multiplies r, g, b[k] by the texture at queries[k], k < count.
-  void apply(const TextureQuery* queries, int count, float* r, float* g, float* b, TextureThread& thread) const;
+  void apply(const TextureQuery* queries, int count, float* r, float* g, float* b,
+             TextureThread& thread) const;
   // The distinct textures, in the order they were added.
   std::vector<TextureStat> stats() const;
 
  private:
   struct Geometry;
-  std::vector<unsigned char> flags_;  // by geomID, + the miss entry
+  std::vector<unsigned char> flags_;                 // by geomID, + the miss entry
   std::vector<std::unique_ptr<Geometry>> geometry_;  // by geomID (null: untextured)
 };
 

@@ -99,8 +99,9 @@ struct Context {
     try {
       if (const aiTexture* t = scene.GetEmbeddedTexture(file.C_Str())) return embedded(*t, written);
       if (written[0] == '*')
-        fail(ExitCode::DataError, "base-colour texture '" + printable(written) + "' names an embedded image "
-                                  "that the file does not contain");
+        fail(ExitCode::DataError, "base-colour texture '" + printable(written) +
+                                      "' names an embedded image "
+                                      "that the file does not contain");
       const std::string resolved = resolve(written);
       return load_texture_file(resolved);
     } catch (const Error& e) {
@@ -112,7 +113,8 @@ struct Context {
 
 }  // namespace
 
-MaterialLook material_look(const aiScene& scene, unsigned index, const std::string& mesh_path, bool textures) {
+MaterialLook material_look(const aiScene& scene, unsigned index, const std::string& mesh_path,
+                           bool textures) {
   MaterialLook look{kDefaultColor, nullptr};
   if (index >= scene.mNumMaterials) return look;
   const aiMaterial& material = *scene.mMaterials[index];

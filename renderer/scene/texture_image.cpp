@@ -34,7 +34,8 @@ std::uint16_t to_half(float v) { return half(v).bits(); }
 // stored as half. Each coarser level averages 2×2 texels of the one above
 // (an odd last row or column is folded into its neighbour's average by
 // clamping), in double, so the pyramid is a pure function of the image.
-std::shared_ptr<const TextureImage> build_levels(TextureImage image, std::vector<float> rgb, int width, int height) {
+std::shared_ptr<const TextureImage> build_levels(TextureImage image, std::vector<float> rgb, int width,
+                                                 int height) {
   std::vector<float> next;
   for (;;) {
     TextureImage::Level level;
@@ -71,8 +72,7 @@ bool declared_linear(const OIIO::ImageSpec& spec) {
 // A decoded OIIO image -> TextureImage (RGB of the first channels, sRGB
 // decoded when the file is integer-valued and not declared linear).
 std::shared_ptr<const TextureImage> from_buffer(OIIO::ImageBuf& buf, const std::string& name) {
-  if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-    bad("cannot read image: " + one_line(buf.geterror()));
+  if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) bad("cannot read image: " + one_line(buf.geterror()));
   const OIIO::ImageSpec& native = buf.nativespec();
   const int w = native.width, h = native.height, n = native.nchannels;
   if (w < 1 || h < 1 || n < 1) bad("cannot read image: it has no pixels");
@@ -95,8 +95,9 @@ std::shared_ptr<const TextureImage> from_buffer(OIIO::ImageBuf& buf, const std::
   for (std::size_t i = 0; i < static_cast<std::size_t>(w) * h; ++i)
     for (int c = 0; c < 3; ++c) {
       double v = pixels[i * n + (colour_channels == 3 ? c : 0)];
-      if (!std::isfinite(v)) bad("the image has a non-finite texel (" + std::to_string(i % w) + ", " +
-                                 std::to_string(i / w) + ")");
+      if (!std::isfinite(v))
+        bad("the image has a non-finite texel (" + std::to_string(i % w) + ", " + std::to_string(i / w) +
+            ")");
       v = std::clamp(v, 0.0, 65504.0);  // the largest half
       rgb[3 * i + c] = static_cast<float>(image.srgb ? srgb_to_linear(v) : v);
     }
@@ -140,10 +141,12 @@ std::shared_ptr<const TextureImage> load_texture_file(const std::string& path) {
   });
 }
 
-std::shared_ptr<const TextureImage> load_texture_bytes(const std::string& name, std::span<const unsigned char> bytes,
+std::shared_ptr<const TextureImage> load_texture_bytes(const std::string& name,
+                                                       std::span<const unsigned char> bytes,
                                                        const std::string& hint) {
   // The bytes are part of the key: the same name in a changed file is another image.
-  const std::string key = "bytes:" + name + ":" + std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  const std::string key =
+      "bytes:" + name + ":" + std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   return cached(key, [&] {
     std::string extension = hint.empty() ? "png" : hint;
     if (extension == "jpeg") extension = "jpg";
@@ -157,7 +160,8 @@ std::shared_ptr<const TextureImage> texture_from_texels(const std::string& name,
                                                         const unsigned char* texels, const char* order) {
   if (width < 1 || height < 1 || width > kMaxTextureSide || height > kMaxTextureSide ||
       std::int64_t(width) * height > kMaxTextureTexels)
-    bad("embedded image of " + std::to_string(width) + "x" + std::to_string(height) + " texels: out of range");
+    bad("embedded image of " + std::to_string(width) + "x" + std::to_string(height) +
+        " texels: out of range");
   const bool bgra = std::string(order) == "bgra";
   TextureImage image;
   image.name = name;

@@ -23,10 +23,10 @@ struct TextureImage {
     int width = 0, height = 0;
     std::vector<std::uint16_t> rgb;  // half floats (IEEE binary16), 3 per texel, rows top to bottom
   };
-  std::string name;         // the file as resolved, or "MESH[*N]" for an embedded image
-  int source_channels = 0;  // channels of the file
-  std::string source_type;  // pixel type of the file ("uint8", "half", ...)
-  bool srgb = false;        // decoded from sRGB
+  std::string name;           // the file as resolved, or "MESH[*N]" for an embedded image
+  int source_channels = 0;    // channels of the file
+  std::string source_type;    // pixel type of the file ("uint8", "half", ...)
+  bool srgb = false;          // decoded from sRGB
   std::vector<Level> levels;  // level 0 = full resolution, then halves down to 1×1
 
   int width() const { return levels.front().width; }
@@ -44,7 +44,8 @@ std::shared_ptr<const TextureImage> load_texture_file(const std::string& path);
 
 // An image embedded in a mesh file: compressed bytes (PNG, JPEG, ...; `hint`
 // is assimp's format hint, e.g. "png"), decoded once per (name, bytes).
-std::shared_ptr<const TextureImage> load_texture_bytes(const std::string& name, std::span<const unsigned char> bytes,
+std::shared_ptr<const TextureImage> load_texture_bytes(const std::string& name,
+                                                       std::span<const unsigned char> bytes,
                                                        const std::string& hint);
 
 // Raw 8-bit sRGB texels, rows top to bottom, 4 bytes each in `order`

@@ -18,8 +18,8 @@ namespace pathcast::render {
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::path(PATHCAST_BINARY_DIR) / "test-scratch" / ("texture_render_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir = fs::path(PATHCAST_BINARY_DIR) / "test-scratch" /
+                       ("texture_render_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   write_checker_png(dir / "checker.png");
@@ -158,7 +158,8 @@ TEST(TextureRender, SameBitsForAnyThreadCountTileSizeAndKernel) {
                  testing::settings(70, 70, scene::Integrator::Shaded, 2, 2), 3, reference);
   }
   for (const auto& [threads, tile, kernel] :
-       {std::tuple{2, 32, Kernel::Auto}, std::tuple{2, 7, Kernel::Baseline}, std::tuple{1, 13, Kernel::Avx2}}) {
+       {std::tuple{2, 32, Kernel::Auto}, std::tuple{2, 7, Kernel::Baseline},
+        std::tuple{1, 13, Kernel::Avx2}}) {
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     Film film;
     FrameOptions options;

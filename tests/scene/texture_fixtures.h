@@ -27,7 +27,9 @@ inline std::array<unsigned char, 3> srgb_texel(int i, int j) {
           static_cast<unsigned char>(15 * (4 * j + i))};
 }
 
-inline double srgb_to_linear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+inline double srgb_to_linear(double c) {
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
 
 inline std::array<double, 3> linear_texel(int i, int j) {
   const auto t = srgb_texel(i, j);
@@ -61,8 +63,10 @@ inline void write_obj_quad(const std::filesystem::path& dir, const std::string& 
                            bool with_uvs = true) {
   write_text(dir / "quad.mtl", "newmtl checker\nKd 0.6 0.6 0.6\nmap_Kd " + texture + "\n");
   std::string obj = "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n";
-  if (with_uvs) obj += "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl checker\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n";
-  else obj += "usemtl checker\nf 1 2 3\nf 1 3 4\n";
+  if (with_uvs)
+    obj += "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl checker\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n";
+  else
+    obj += "usemtl checker\nf 1 2 3\nf 1 3 4\n";
   write_text(dir / "quad.obj", obj);
 }
 
@@ -93,15 +97,17 @@ inline void write_gltf_quad(const std::filesystem::path& dir, const std::string&
   std::memcpy(bin.data() + sizeof positions, uvs, sizeof uvs);
   std::memcpy(bin.data() + sizeof positions + sizeof uvs, indices, sizeof indices);
   write_text(dir / "quad.bin", bin);
-  const std::string f = std::to_string(factor[0]) + ", " + std::to_string(factor[1]) + ", " + std::to_string(factor[2]);
+  const std::string f =
+      std::to_string(factor[0]) + ", " + std::to_string(factor[1]) + ", " + std::to_string(factor[2]);
   write_text(dir / "quad.gltf", R"({
   "asset": {"version": "2.0"},
   "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
   "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "indices": 2, "material": 0}]}],
   "materials": [{"name": "checker", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}, "baseColorFactor": [)" +
-                                        f + R"(, 1]}}],
+                                    f + R"(, 1]}}],
   "textures": [{"source": 0}],
-  "images": [{"uri": ")" + image_uri + R"("}],
+  "images": [{"uri": ")" + image_uri +
+                                    R"("}],
   "buffers": [{"uri": "quad.bin", "byteLength": 92}],
   "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 32},
                   {"buffer": 0, "byteOffset": 80, "byteLength": 12}],

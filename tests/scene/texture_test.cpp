@@ -1,9 +1,8 @@
 // Base-colour textures on the scene side: decoding (sRGB -> linear, MIP
 // chain) and what mesh import takes from OBJ/MTL and glTF materials.
+#include <OpenImageIO/half.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
-
-#include <OpenImageIO/half.h>
 
 #include "scene/geometry.h"
 #include "scene/mesh_import.h"
@@ -17,7 +16,8 @@ using namespace pathcast::testing::textures;
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(PATHCAST_BINARY_DIR) / "test-scratch" / ("texture_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::path(PATHCAST_BINARY_DIR) / "test-scratch" / ("texture_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -148,7 +148,9 @@ TEST(TexturedMeshImport, TextureThatIsNotAnImageIsADataError) {
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::DataError);
-    EXPECT_EQ(e.message().rfind("material 'checker': base-colour texture 'checker.png': cannot read image: ", 0), 0u)
+    EXPECT_EQ(
+        e.message().rfind("material 'checker': base-colour texture 'checker.png': cannot read image: ", 0),
+        0u)
         << e.message();
   }
 }
