@@ -1,6 +1,7 @@
 // End-to-end and codec sections: the frame loop of `pathcast render`
 // (app::render_frames, the same code the command runs after building the
 // scene) with no output, EXR, and EXR + PNG; and what each encoder costs.
+#include <memory>
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <time.h>
@@ -94,13 +95,18 @@ struct Decoded {
   bool ok = false;
 };
 
-Decoded decode(std::vector<unsigned char>& bytes) {
-  Decoded d;
-  OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
+// An EXR read from memory; `reader` holds the bytes and must outlive it.
+std::unique_ptr<OIIO::ImageInput> open_exr(OIIO::Filesystem::IOMemReader& reader) {
   OIIO::ImageSpec config;
   void* proxy = &reader;
   config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-  auto in = OIIO::ImageInput::open("bench.exr", &config);
+  return OIIO::ImageInput::open("bench.exr", &config);
+}
+
+Decoded decode(std::vector<unsigned char>& bytes) {
+  Decoded d;
+  OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
+  auto in = open_exr(reader);
   if (!in) return d;
   const OIIO::ImageSpec& spec = in->spec();
   d.names = spec.channelnames;
@@ -112,10 +118,7 @@ Decoded decode(std::vector<unsigned char>& bytes) {
 // Whether the float channels (Z, N, albedo) read back bit for bit.
 bool floats_lossless(const render::Film& film, std::vector<unsigned char>& bytes) {
   OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
-  OIIO::ImageSpec config;
-  void* proxy = &reader;
-  config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-  auto in = OIIO::ImageInput::open("bench.exr", &config);
+  auto in = open_exr(reader);
   if (!in) return false;
   std::vector<float> back(film.pixel_count() * 7);
   if (!in->read_image(0, 0, 4, 11, OIIO::TypeDesc::FLOAT, back.data())) return false;
