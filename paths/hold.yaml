@@ -1,7 +1,7 @@
 # hold.yaml — stop, look, move on.
 #
 # What it shows: two consecutive keys with the same position and the same
-# view are a hold (SPEC §4): the camera is still between them, and the
+# view are a hold (docs/motion.md#holds): the camera is still between them, and the
 # segments before and after arrive and leave at rest, with no swing past the
 # held view (Godot's old Squad swung away and back between identical keys).
 # Holds work with squad, bezier and c2-spline; position and orientation

@@ -1,6 +1,6 @@
 # bunny.yaml — the Stanford bunny (from Debian's glmark2-data package, which
 # the set-up installs) on a plane beside a sphere: a real scanned mesh of
-# about 70 k triangles imported through assimp (SPEC §6: OBJ, PLY, glTF/GLB,
+# about 70 k triangles imported through assimp (docs/formats.md: OBJ, PLY, glTF/GLB,
 # OFF, STL). The file spans [-1, 1] with its base at y = -0.99; the
 # transform scales it by 1.2 and lifts it onto the plane at y = 0.
 #

@@ -6,7 +6,7 @@
 #   kubectl apply -f farm/k8s/encode-job.yaml
 #
 # Each pod is one shard: Kubernetes sets JOB_COMPLETION_INDEX (0 … completions-1)
-# and pathcast reads it with PATHCAST_SHARDS as `--shard I/N` (SPEC §8), so
+# and pathcast reads it with PATHCAST_SHARDS as `--shard I/N` (docs/cli.md#shards), so
 # PATHCAST_SHARDS must equal `completions`. A pod that is preempted, evicted or
 # retried re-runs the same index, hence the same frames: complete frames are
 # skipped (resume is the default) and stale temporaries removed.
@@ -29,7 +29,7 @@ spec:
       - action: Ignore
         onPodConditions:
           - type: DisruptionTarget
-      # 64 usage, 65 bad input data, 66 missing input file (SPEC §8): every
+      # 64 usage, 65 bad input data, 66 missing input file (docs/cli.md#exit-statuses): every
       # retry would fail the same way, so stop the whole Job at once.
       - action: FailJob
         onExitCodes:

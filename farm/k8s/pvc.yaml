@@ -3,7 +3,7 @@
 # pods of the Indexed Job and the encode Job see the same files.
 # ReadWriteMany: many pods on many nodes write frames into it at once (NFS,
 # CephFS, EFS, Filestore, Azure Files, …). Frames are written atomically
-# (temporary file + rename in the same directory, SPEC §7), which such
+# (temporary file + rename in the same directory, docs/outputs.md#atomic-writes), which such
 # file systems support.
 apiVersion: v1
 kind: PersistentVolumeClaim

@@ -7,7 +7,7 @@
 #   sbatch --dependency=afterok:1234 farm/slurm/encode.sbatch render SCENE PATH -o PATTERN --video FILE
 #
 # With `render`, every frame is complete and skipped, so the run only encodes
-# the video (SPEC §8: resume is the default). Re-running it is harmless, hence
+# the video (docs/outputs.md#resume: resume is the default). Re-running it is harmless, hence
 # --requeue.
 #SBATCH --job-name=pathcast-encode
 #SBATCH --requeue

@@ -7,9 +7,9 @@
 # The arguments are a pathcast command line without `--shard`: pathcast reads
 # SLURM_ARRAY_TASK_ID/_MIN/_COUNT itself and renders every N-th frame of the
 # selection, so the array's tasks are disjoint and their union is the whole
-# job (SPEC §8). farm/slurm/submit.sh submits this and the dependent encode.
+# job (docs/cli.md#shards). farm/slurm/submit.sh submits this and the dependent encode.
 #
-# Preemption and requeue: frames are written atomically (SPEC §7) and resume
+# Preemption and requeue: frames are written atomically (docs/outputs.md#atomic-writes) and resume
 # is the default, so a task that is killed and requeued (same
 # SLURM_ARRAY_TASK_ID, hence the same shard) skips the frames it finished
 # and removes stale temporaries. Hence --requeue, and --open-mode=append so

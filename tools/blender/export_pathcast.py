@@ -14,7 +14,7 @@ fps = render.fps / render.fps_base; the path is written with `fps:` of the
 scene, squad + bezier, so `pathcast render` at that fps shows exactly
 Blender's frames (and moves smoothly between them for motion blur).
 
-Conventions (pathcast SPEC §2): Blender's camera looks down its local -Z
+Conventions (pathcast docs/motion.md#conventions): Blender's camera looks down its local -Z
 with +Y up, as pathcast's; Blender's world is Z-up, pathcast's Y-up, so the
 world is turned -90 degrees about X: (x, y, z) -> (x, z, -y). The vertical
 field of view follows Blender's sensor fit and the render aspect ratio.
@@ -101,7 +101,7 @@ def export_camera(scene, path, camera=None, start=None, end=None, step=1):
             location, rotation, _scale = camera.matrix_world.decompose()
             p, q = _to_pathcast(location, rotation)
             if previous is not None and sum(a * b for a, b in zip(q, previous)) < 0.0:
-                q = tuple(-c for c in q)  # one hemisphere from key to key (SPEC §4)
+                q = tuple(-c for c in q)  # one hemisphere from key to key (docs/motion.md#quaternion-basics)
             previous = q
             lines.append("  - t: %s" % _num((frame - start) / fps))
             lines.append("    position: [%s]" % ", ".join(_num(c) for c in p))
