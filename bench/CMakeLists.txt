@@ -2,7 +2,7 @@
 # Built by default (PATHCAST_BUILD_BENCH=ON); needs nothing beyond the
 # product's own dependencies.
 add_executable(pathcast_bench
-  bench_main.cpp bench_common.cpp bench_rays.cpp bench_engine.cpp bench_output.cpp bench_process.cpp bench_export.cpp bench_quality.cpp
+  bench_main.cpp bench_common.cpp bench_rays.cpp bench_engine.cpp bench_output.cpp bench_process.cpp bench_export.cpp bench_quality.cpp bench_primary.cpp
   raw_loop.cpp raw_scene.cpp alloc_count.cpp)
 target_link_libraries(pathcast_bench PRIVATE pathcast_app)
 # The raw loop gets the renderer's optimisation flags, so the comparison is

@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   cli.add_option("--e2e-size", o.e2e_size,
                  "atrium triangles for e2e/codecs/fit (default 300000, scenes/atrium.yaml)");
   cli.add_option("--sections", sections,
-                 "comma list of rays,robust,alloc,e2e,codecs,memory,fit,path,quality (default: all)");
+                 "comma list of rays,robust,alloc,e2e,codecs,memory,fit,path,quality,primary (default: all)");
   cli.add_option("--out-dir", o.out_dir, "scratch directory for written frames (removed after)");
   cli.add_option("--export-ply", ply,
                  "write the scene (atrium of --e2e-size triangles + ground) as PLY and exit");
@@ -118,6 +118,7 @@ int main(int argc, char** argv) {
     if (o.wants("fit")) run_fit(o);
     if (o.wants("path")) run_path(o);
     if (o.wants("quality")) run_quality(o);
+    if (o.wants("primary")) run_primary(o);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pathcast_bench: %s\n", e.what());
     return 1;

@@ -18,8 +18,8 @@ struct Options {
   int frames = 8;                   // flythrough poses per round (rays, robust)
   int e2e_frames = 24;              // frames per end-to-end run
   std::int64_t e2e_size = 300'000;  // scenes/atrium.yaml's atrium
-  std::vector<std::string> sections{"rays",   "robust", "alloc", "e2e",    "codecs",
-                                    "memory", "fit",    "path",  "quality"};
+  std::vector<std::string> sections{"rays",   "robust", "alloc", "e2e",     "codecs",
+                                    "memory", "fit",    "path",  "quality", "primary"};
   std::string out_dir = "pathcast_bench_out";  // end-to-end and codec files (removed afterwards)
   std::string self;                            // this executable, for the memory probe children
   bool wants(const std::string& s) const;
@@ -35,6 +35,7 @@ void run_memory(const Options& o);   // peak RSS vs mesh + BVH, one child proces
 void run_fit(const Options& o);      // wall(N frames) = build + N·frame, `pathcast render` subprocesses
 void run_path(const Options& o);     // CameraPath::pose_at, poses/s on one core
 void run_quality(const Options& o);  // error vs converged, frame time, held-camera flicker per setting
+void run_primary(const Options& o);  // depth integrator end to end (none, EXR) vs the raw loop, 1M 720p
 int memory_probe(std::int64_t triangles);                         // the child of run_memory
 int export_ply(std::int64_t triangles, const std::string& file);  // for compare_tools.sh
 
