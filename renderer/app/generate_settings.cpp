@@ -9,6 +9,7 @@
 #include <numbers>
 #include <vector>
 
+#include "base/enum_names.h"
 #include "base/error.h"
 #include "base/format.h"
 
@@ -58,6 +59,9 @@ struct Tidy {
   glm::dvec3 operator()(const glm::dvec3& p) const { return {(*this)(p.x), (*this)(p.y), (*this)(p.z)}; }
 };
 
+// The KIND names, in the order of the enum (base/enum_names.h).
+constexpr std::string_view kKindNames[] = {"orbit", "dolly", "flyover"};
+
 std::string point_text(const glm::dvec3& p) { return fmt::format("({:.4g}, {:.4g}, {:.4g})", p.x, p.y, p.z); }
 
 }  // namespace
@@ -68,15 +72,7 @@ bool GenerateCliOptions::given(const char* name) const {
 }
 
 const char* to_string(GenerateKind kind) {
-  switch (kind) {
-    case GenerateKind::Orbit:
-      return "orbit";
-    case GenerateKind::Dolly:
-      return "dolly";
-    case GenerateKind::Flyover:
-      return "flyover";
-  }
-  return "orbit";
+  return name_of(kKindNames, kind, "orbit").data();  // literals: data() ends in '\0'
 }
 
 glm::dvec3 parse_point(const std::string& option, const std::string& text) {
@@ -105,15 +101,10 @@ glm::dvec3 parse_point(const std::string& option, const std::string& text) {
 }
 
 GenerateKind validate_generate_options(const GenerateCliOptions& o) {
-  GenerateKind kind;
-  if (o.kind == "orbit")
-    kind = GenerateKind::Orbit;
-  else if (o.kind == "dolly")
-    kind = GenerateKind::Dolly;
-  else if (o.kind == "flyover")
-    kind = GenerateKind::Flyover;
-  else
+  const std::optional<GenerateKind> parsed = value_of<GenerateKind>(kKindNames, o.kind);
+  if (!parsed)
     throw_usage_error(fmt::format("KIND: expected orbit, dolly or flyover, found '{}'", shown(o.kind)));
+  const GenerateKind kind = *parsed;
 
   positive(o, "--duration", o.duration, 1e6, "a duration in seconds");
   positive(o, "--fps", o.fps, 1000.0, "a frame rate");

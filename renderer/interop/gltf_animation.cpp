@@ -3,21 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/enum_names.h"
 #include "path/quaternion.h"
 
 namespace pathcast::interop {
 
-std::string_view to_string(Interpolation i) {
-  switch (i) {
-    case Interpolation::Step:
-      return "STEP";
-    case Interpolation::Linear:
-      return "LINEAR";
-    case Interpolation::CubicSpline:
-      return "CUBICSPLINE";
-  }
-  return "LINEAR";
-}
+namespace {
+// In the order of the enum (base/enum_names.h).
+constexpr std::string_view kInterpolationNames[] = {"STEP", "LINEAR", "CUBICSPLINE"};
+}  // namespace
+
+std::string_view to_string(Interpolation i) { return name_of(kInterpolationNames, i, "LINEAR"); }
 
 double Sampler::value(std::size_t k, int c) const {
   const std::size_t stride = interpolation == Interpolation::CubicSpline ? 3 : 1;

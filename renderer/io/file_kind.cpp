@@ -3,6 +3,7 @@
 #include <array>
 #include <string>
 
+#include "base/enum_names.h"
 #include "base/error.h"
 
 namespace pathcast::io {
@@ -11,31 +12,15 @@ namespace {
 
 constexpr std::array kKinds = {FileKind::CameraPath, FileKind::Scene, FileKind::Jobs};
 
-std::string_view kind_description(FileKind kind) {
-  switch (kind) {
-    case FileKind::CameraPath:
-      return "a camera path file";
-    case FileKind::Scene:
-      return "a scene file";
-    case FileKind::Jobs:
-      return "a jobs file";
-  }
-  return "";
-}
+// In the order of the enum (base/enum_names.h).
+constexpr std::string_view kDescriptions[] = {"a camera path file", "a scene file", "a jobs file"};
+constexpr std::string_view kTags[] = {"camera-path", "scene", "batch"};
+
+std::string_view kind_description(FileKind kind) { return name_of(kDescriptions, kind, ""); }
 
 }  // namespace
 
-std::string_view kind_tag(FileKind kind) {
-  switch (kind) {
-    case FileKind::CameraPath:
-      return "camera-path";
-    case FileKind::Scene:
-      return "scene";
-    case FileKind::Jobs:
-      return "batch";
-  }
-  return "";
-}
+std::string_view kind_tag(FileKind kind) { return name_of(kTags, kind, ""); }
 
 void require_file_kind(const YamlNode& root, FileKind expected, std::string_view what) {
   std::array<bool, kKinds.size()> seen{};

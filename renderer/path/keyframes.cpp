@@ -1,61 +1,29 @@
 #include "path/keyframes.h"
 
+#include "base/enum_names.h"
+
 namespace pathcast::path {
 
-std::string_view to_string(OrientationMethod m) {
-  switch (m) {
-    case OrientationMethod::Slerp:
-      return "slerp";
-    case OrientationMethod::Squad:
-      return "squad";
-    case OrientationMethod::SquadUniform:
-      return "squad-uniform";
-    case OrientationMethod::C2Spline:
-      return "c2-spline";
-  }
-  return "?";
-}
+namespace {
 
-std::string_view to_string(PositionMethod m) {
-  switch (m) {
-    case PositionMethod::Linear:
-      return "linear";
-    case PositionMethod::Bezier:
-      return "bezier";
-    case PositionMethod::Lagrange:
-      return "lagrange";
-  }
-  return "?";
-}
+// In the order of the enums (base/enum_names.h).
+constexpr std::string_view kOrientationNames[] = {"slerp", "squad", "squad-uniform", "c2-spline"};
+constexpr std::string_view kPositionNames[] = {"linear", "bezier", "lagrange"};
+constexpr std::string_view kTimingNames[] = {"keys", "constant-speed"};
+
+}  // namespace
+
+std::string_view to_string(OrientationMethod m) { return name_of(kOrientationNames, m, "?"); }
+std::string_view to_string(PositionMethod m) { return name_of(kPositionNames, m, "?"); }
+std::string_view to_string(Timing m) { return name_of(kTimingNames, m, "?"); }
 
 std::optional<OrientationMethod> parse_orientation_method(std::string_view name) {
-  for (auto m : {OrientationMethod::Slerp, OrientationMethod::Squad, OrientationMethod::SquadUniform,
-                 OrientationMethod::C2Spline})
-    if (to_string(m) == name) return m;
-  return std::nullopt;
+  return value_of<OrientationMethod>(kOrientationNames, name);
 }
-
 std::optional<PositionMethod> parse_position_method(std::string_view name) {
-  for (auto m : {PositionMethod::Linear, PositionMethod::Bezier, PositionMethod::Lagrange})
-    if (to_string(m) == name) return m;
-  return std::nullopt;
+  return value_of<PositionMethod>(kPositionNames, name);
 }
-
-std::string_view to_string(Timing m) {
-  switch (m) {
-    case Timing::Keys:
-      return "keys";
-    case Timing::ConstantSpeed:
-      return "constant-speed";
-  }
-  return "?";
-}
-
-std::optional<Timing> parse_timing(std::string_view name) {
-  for (auto m : {Timing::Keys, Timing::ConstantSpeed})
-    if (to_string(m) == name) return m;
-  return std::nullopt;
-}
+std::optional<Timing> parse_timing(std::string_view name) { return value_of<Timing>(kTimingNames, name); }
 
 bool supports_loop(PositionMethod m) { return m != PositionMethod::Lagrange; }
 

@@ -1,30 +1,18 @@
 #include "scene/scene.h"
 
-#include <array>
-#include <utility>
+#include "base/enum_names.h"
 
 namespace pathcast::scene {
 
 namespace {
-constexpr std::array<std::pair<Integrator, std::string_view>, 5> kIntegratorNames{{
-    {Integrator::Shaded, "shaded"},
-    {Integrator::Ao, "ao"},
-    {Integrator::Normals, "normals"},
-    {Integrator::Depth, "depth"},
-    {Integrator::Albedo, "albedo"},
-}};
+// In the order of the enum (base/enum_names.h).
+constexpr std::string_view kIntegratorNames[] = {"shaded", "ao", "normals", "depth", "albedo"};
 }  // namespace
 
-std::string_view to_string(Integrator integrator) {
-  for (const auto& [value, name] : kIntegratorNames)
-    if (value == integrator) return name;
-  return "unknown";
-}
+std::string_view to_string(Integrator integrator) { return name_of(kIntegratorNames, integrator, "unknown"); }
 
 std::optional<Integrator> parse_integrator(std::string_view name) {
-  for (const auto& [value, text] : kIntegratorNames)
-    if (text == name) return value;
-  return std::nullopt;
+  return value_of<Integrator>(kIntegratorNames, name);
 }
 
 std::string to_string(AovSet aovs) {
