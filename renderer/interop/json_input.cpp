@@ -9,6 +9,7 @@
 
 #include "base/error.h"
 #include "base/format.h"
+#include "base/text_mark.h"
 
 namespace pathcast::interop {
 
@@ -60,15 +61,6 @@ nlohmann::json parse_json(std::string_view text, const std::string& file) {
   } catch (const nlohmann::json::parse_error& e) {
     // e.byte is the 1-based offset just past the offending character.
     const std::size_t at = e.byte == 0 ? 0 : std::min<std::size_t>(e.byte - 1, text.size());
-    int line = 1, column = 1;
-    for (std::size_t i = 0; i < at; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
-        ++column;  // count characters, not UTF-8 continuation bytes
-      }
-    }
     std::string what = e.what();
     // "[json.exception.parse_error.101] parse error at line 1, column 5: syntax error while parsing ..."
     if (auto p = what.find("syntax error"); p != std::string::npos)
@@ -76,7 +68,7 @@ nlohmann::json parse_json(std::string_view text, const std::string& file) {
     else if (auto q = what.rfind(": "); q != std::string::npos)
       what = what.substr(q + 2);
     // The message quotes the bytes last read, which need not be UTF-8.
-    throw Error(ExitCode::DataError, SourceMark{file, line, column}, "invalid JSON: " + valid_utf8(what));
+    throw Error(ExitCode::DataError, mark_at_offset(file, text, at), "invalid JSON: " + valid_utf8(what));
   } catch (const nlohmann::json::out_of_range& e) {
     // A number too large for a double ("1e400"): nlohmann gives no position.
     std::string what = e.what();

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "base/format.h"
+#include "base/text_mark.h"
 
 namespace pathcast::io {
 
@@ -97,20 +98,6 @@ std::size_t first_non_text_byte(std::string_view s) {
   return std::string_view::npos;
 }
 
-// 1-based line and column (in characters) of byte `offset`.
-SourceMark mark_of_offset(const std::string& file, std::string_view s, std::size_t offset) {
-  int line = 1, col = 1;
-  for (std::size_t i = 0; i < offset; ++i) {
-    if (s[i] == '\n') {
-      ++line;
-      col = 1;
-    } else if ((static_cast<unsigned char>(s[i]) & 0xc0) != 0x80) {
-      ++col;
-    }
-  }
-  return {file, line, col};
-}
-
 // Where one document of the event stream starts, and where its root node is.
 struct DocumentProbe : YAML::EventHandler {
   YAML::Mark start, root;
@@ -185,7 +172,7 @@ YamlDocument YamlDocument::parse(std::string_view text, const std::string& displ
   if (const std::size_t bad = first_non_text_byte(text); bad != std::string_view::npos) {
     char byte[8];
     std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(text[bad]));
-    throw_data_error(mark_of_offset(display_name, text, bad),
+    throw_data_error(mark_at_offset(display_name, text, bad),
                      std::string("not a YAML text file: expected UTF-8 text, found byte ") + byte);
   }
 
