@@ -93,22 +93,17 @@ int run_batch_command(const BatchCommandOptions& o) {
   return status;
 }
 
-}  // namespace
-
-Command add_batch_command(CLI::App& cli) {
-  auto o = std::make_shared<BatchCommandOptions>();
-  CLI::App* sub = cli.add_subcommand(
-      "batch", "Render many scene x path jobs from a jobs file: each scene built once, resumable, shardable");
-  sub->add_option("JOBS", o->jobs, "jobs file (YAML, 'batch: 1'; see jobs/example.yaml)")->required();
-  add_image_options(*sub, o->r);
-  add_frame_options(*sub, o->r);
-  add_video_options(*sub, o->r);
+void define_batch(CLI::App* sub, BatchCommandOptions& o) {
+  sub->add_option("JOBS", o.jobs, "jobs file (YAML, 'batch: 1'; see jobs/example.yaml)")->required();
+  add_image_options(*sub, o.r);
+  add_frame_options(*sub, o.r);
+  add_video_options(*sub, o.r);
   sub->add_flag(
-      "--encode-only", o->encode_only,
+      "--encode-only", o.encode_only,
       "encode every job's video from its existing frames (once all shards are done); render nothing");
-  add_check_options(*sub, o->check);
+  add_check_options(*sub, o.check);
   sub->add_option(
-      "--summary", o->summary,
+      "--summary", o.summary,
       "write the JSON summary here (default: beside the jobs file, <stem>.summary.json; "
       "<stem>.summary.shard-I-of-N.json for a shard, <stem>.summary.encode.json with --encode-only)");
   sub->footer(
@@ -128,7 +123,10 @@ Command add_batch_command(CLI::App& cli) {
       "  64 bad command line, 65 bad jobs/scene/path data, 66 input file missing (with --encode-only:\n"
       "  a frame of a video is missing), 73 output cannot be written (also ffmpeg failing),\n"
       "  130/143 interrupted by SIGINT/SIGTERM (complete frames kept, temporaries removed).\n");
-  return {sub, [o] { return run_batch_command(*o); }};
 }
+
+}  // namespace
+
+const DefineCommand kDefineBatch = define_command<BatchCommandOptions, define_batch, run_batch_command>;
 
 }  // namespace pathcast::app

@@ -62,22 +62,16 @@ int run_check(const CheckCommandOptions& o) {
   return report.passed() ? 0 : kCheckFailed;
 }
 
-}  // namespace
-
-Command add_check_command(CLI::App& cli) {
-  auto o = std::make_shared<CheckCommandOptions>();
-  CLI::App* sub = cli.add_subcommand(
-      "check", "Check a camera path against a scene: collisions with surfaces and clearance along the path");
-  sub->add_option("SCENE", o->scene, "scene file (YAML; see scenes/*.yaml)")->required();
-  sub->add_option("PATH", o->path, "camera path file (YAML; see paths/*.yaml)")->required();
-  o->clearance_opt = sub->add_option("--clearance", o->clearance,
-                                     "the clearance D in scene units: closer than this to a surface fails "
-                                     "(default: 1% of the scene's bounding-box diagonal)");
-  o->fps_opt =
-      sub->add_option("--fps", o->fps, "frame rate of the reported frame numbers (default: the path's)");
-  sub->add_option("--position", o->r.position,
+void define_check(CLI::App* sub, CheckCommandOptions& o) {
+  add_scene_and_path_arguments(*sub, o.scene, o.path);
+  o.clearance_opt = sub->add_option("--clearance", o.clearance,
+                                    "the clearance D in scene units: closer than this to a surface fails "
+                                    "(default: 1% of the scene's bounding-box diagonal)");
+  o.fps_opt =
+      sub->add_option("--fps", o.fps, "frame rate of the reported frame numbers (default: the path's)");
+  sub->add_option("--position", o.r.position,
                   "position interpolation: linear, bezier or lagrange (default: the path file's)");
-  sub->add_flag("--json", o->json, "print the findings as one JSON document instead of a table");
+  sub->add_flag("--json", o.json, "print the findings as one JSON document instead of a table");
   sub->footer(
       "Checks the camera centre's continuous curve, not only its frames: every crossing of a surface\n"
       "(time, nearest frame, position, object), the minimum distance to the nearest surface, and every\n"
@@ -88,7 +82,10 @@ Command add_check_command(CLI::App& cli) {
       "\n"
       "Exit status: 0 clear, 1 a collision or a stretch closer than the clearance, 64 bad command line,\n"
       "65 bad scene/path data, 66 input file missing.\n");
-  return {sub, [o] { return run_check(*o); }};
 }
+
+}  // namespace
+
+const DefineCommand kDefineCheck = define_command<CheckCommandOptions, define_check, run_check>;
 
 }  // namespace pathcast::app

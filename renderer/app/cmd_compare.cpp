@@ -93,23 +93,17 @@ int run_compare(const CompareOptions& o) {
   return std::fflush(stdout) == 0 ? 0 : static_cast<int>(ExitCode::CantCreate);
 }
 
-}  // namespace
-
-Command add_compare_command(CLI::App& cli) {
-  auto o = std::make_shared<CompareOptions>();
-  CLI::App* sub = cli.add_subcommand(
-      "compare", "Render a path with several orientation methods side by side (video, plots, metrics)");
-  sub->add_option("SCENE", o->scene, "scene file (YAML; see scenes/*.yaml)")->required();
-  sub->add_option("PATH", o->path, "camera path file (YAML; see paths/*.yaml)")->required();
-  sub->add_option("-o,--output", o->dir, "output directory")->required();
-  sub->add_option("--methods", o->methods,
+void define_compare(CLI::App* sub, CompareOptions& o) {
+  add_scene_and_path_arguments(*sub, o.scene, o.path);
+  sub->add_option("-o,--output", o.dir, "output directory")->required();
+  sub->add_option("--methods", o.methods,
                   "orientation methods to compare, comma-separated, two or more (default slerp,squad)");
-  add_image_options(*sub, o->r);
+  add_image_options(*sub, o.r);
   // --methods chooses the orientations; --orientation stays accepted only to
   // say so (a usage error pointing at --methods), hidden from the help.
   sub->get_option("--orientation")->group("");
   // Of the frame options only those that make sense for one composed video.
-  RenderOptions& r = o->r;
+  RenderOptions& r = o.r;
   r.frames_opt = sub->add_option("--frames", r.frames,
                                  "frames to render and compose, 0-based: 0-99, 0-99:2, 0..9, 3,7,12 "
                                  "(default: all; the video then holds only these)");
@@ -117,7 +111,7 @@ Command add_compare_command(CLI::App& cli) {
   sub->add_flag("--force", r.force, "re-render and re-compose frames whose files already exist");
   sub->add_flag("--quiet,-q", r.quiet, "no progress output");
   add_video_options(*sub, r);
-  add_check_options(*sub, o->check);
+  add_check_options(*sub, o.check);
   sub->footer(
       "Writes into DIR: compare.mp4 (compare.mov with --video-codec prores; the methods side by side over a "
       "graph of the angular speed\n"
@@ -133,7 +127,10 @@ Command add_compare_command(CLI::App& cli) {
       "\n"
       "Exit status: 0 ok, 1 --check found the path not clear (nothing written), 64 bad command line,\n"
       "65 bad scene/path data, 66 input file missing, 73 output cannot be written, 130/143 interrupted.\n");
-  return {sub, [o] { return run_compare(*o); }};
 }
+
+}  // namespace
+
+const DefineCommand kDefineCompare = define_command<CompareOptions, define_compare, run_compare>;
 
 }  // namespace pathcast::app

@@ -106,24 +106,22 @@ int run_demo(const DemoOptions& o) {
   return 0;
 }
 
-}  // namespace
-
-Command add_demo_command(CLI::App& cli) {
-  auto o = std::make_shared<DemoOptions>();
-  CLI::App* sub = cli.add_subcommand(
-      "demo", "Render the built-in atrium flythrough: PNG frames and an MP4 video, no input files needed");
-  sub->add_option("-o,--output", o->dir, "output directory (default out/demo)");
-  sub->add_option("--width", o->width, "image width in pixels (default 640)");
-  sub->add_option("--height", o->height, "image height in pixels (default 360)");
-  o->threads_opt = sub->add_option("--threads", o->threads, "ray-casting threads (default: all cores)");
-  sub->add_flag("--quiet,-q", o->quiet, "no progress output");
+void define_demo(CLI::App* sub, DemoOptions& o) {
+  sub->add_option("-o,--output", o.dir, "output directory (default out/demo)");
+  sub->add_option("--width", o.width, "image width in pixels (default 640)");
+  sub->add_option("--height", o.height, "image height in pixels (default 360)");
+  o.threads_opt = sub->add_option("--threads", o.threads, "ray-casting threads (default: all cores)");
+  sub->add_flag("--quiet,-q", o.quiet, "no progress output");
   sub->footer(
       "Writes DIR/frame_0000.png ... and DIR/demo.mp4, then the Slerp-vs-Squad comparison at half\n"
       "size per panel into DIR/compare/ (compare.mp4, plots, metrics.json; see `pathcast compare`).\n"
       "The scene and path are the same as\n"
       "scenes/atrium.yaml and paths/atrium.yaml: render them yourself with, e.g.,\n"
       "  pathcast render scenes/atrium.yaml paths/atrium.yaml -o out/atrium/frame_####.exr --png\n");
-  return {sub, [o] { return run_demo(*o); }};
 }
+
+}  // namespace
+
+const DefineCommand kDefineDemo = define_command<DemoOptions, define_demo, run_demo>;
 
 }  // namespace pathcast::app

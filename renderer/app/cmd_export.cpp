@@ -90,23 +90,18 @@ int run_export(const ExportCliOptions& o) {
   return 0;
 }
 
-}  // namespace
-
-Command add_export_command(CLI::App& cli) {
-  auto o = std::make_shared<ExportCliOptions>();
-  CLI::App* sub = cli.add_subcommand(
-      "export", "Bake a camera path into a glTF animated camera or a nerfstudio camera path");
-  sub->add_option("PATH", o->input, "camera path file (YAML)")->required();
-  sub->add_option("--format", o->format, "gltf or nerfstudio")
+void define_export(CLI::App* sub, ExportCliOptions& o) {
+  add_path_argument(*sub, o.input, "camera path file (YAML)");
+  sub->add_option("--format", o.format, "gltf or nerfstudio")
       ->required()
       ->check(CLI::IsMember({"gltf", "nerfstudio"}));
-  sub->add_option("-o,--output", o->output, "the file to write (.gltf/.glb, or .json)")->required();
-  o->fps_option = sub->add_option("--fps", o->fps, "samples per second (default: the path's fps)");
-  sub->add_option("--orientation", o->orientation, "orientation method (default: the file's)");
-  sub->add_option("--position", o->position, "position method (default: the file's)");
-  sub->add_option("--up", o->up, "nerfstudio: the target world's up axis, y (default) or z");
-  sub->add_option("--width", o->width, "image width for the camera's aspect (default 1280)");
-  sub->add_option("--height", o->height, "image height (default 720)");
+  sub->add_option("-o,--output", o.output, "the file to write (.gltf/.glb, or .json)")->required();
+  o.fps_option = sub->add_option("--fps", o.fps, "samples per second (default: the path's fps)");
+  sub->add_option("--orientation", o.orientation, "orientation method (default: the file's)");
+  sub->add_option("--position", o.position, "position method (default: the file's)");
+  sub->add_option("--up", o.up, "nerfstudio: the target world's up axis, y (default) or z");
+  sub->add_option("--width", o.width, "image width for the camera's aspect (default 1280)");
+  sub->add_option("--height", o.height, "image height (default 720)");
   sub->footer(
       "One sample per frame of the path (docs/motion.md#frames-and-time), LINEAR samplers in glTF: any "
       "viewer plays it.\n"
@@ -117,7 +112,10 @@ Command add_export_command(CLI::App& cli) {
       "  pathcast export paths/orbit.yaml --format nerfstudio -o camera_path.json --up z\n"
       "\n"
       "Exit status: 0 ok, 64 bad command line, 65 bad path file, 66 path file missing, 73 cannot write.\n");
-  return {sub, [o] { return run_export(*o); }};
 }
+
+}  // namespace
+
+const DefineCommand kDefineExport = define_command<ExportCliOptions, define_export, run_export>;
 
 }  // namespace pathcast::app

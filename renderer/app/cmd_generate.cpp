@@ -231,44 +231,39 @@ int run_generate(const GenerateCliOptions& o) {
   }
 }
 
-}  // namespace
-
-Command add_generate_command(CLI::App& cli) {
-  auto o = std::make_shared<GenerateCliOptions>();
-  CLI::App* sub = cli.add_subcommand(
-      "generate", "Write a ready-made camera path around a scene: an orbit, a dolly or a flyover");
-  o->cli = sub;
-  sub->add_option("KIND", o->kind, "orbit, dolly or flyover")->required();
-  sub->add_option("SCENE", o->scene, "scene file (YAML; see scenes/*.yaml)")->required();
-  sub->add_option("-o,--output", o->output, "the camera path to write (YAML)")->required();
-  sub->add_option("--duration", o->duration, "seconds the path lasts (default: 10)");
-  sub->add_option("--fps", o->fps, "frames per second of the path (default: 30)");
-  sub->add_option("--fov", o->fov, "vertical field of view in degrees (default: 50); also sets the framing");
+void define_generate(CLI::App* sub, GenerateCliOptions& o) {
+  o.cli = sub;
+  sub->add_option("KIND", o.kind, "orbit, dolly or flyover")->required();
+  add_scene_argument(*sub, o.scene);
+  sub->add_option("-o,--output", o.output, "the camera path to write (YAML)")->required();
+  sub->add_option("--duration", o.duration, "seconds the path lasts (default: 10)");
+  sub->add_option("--fps", o.fps, "frames per second of the path (default: 30)");
+  sub->add_option("--fov", o.fov, "vertical field of view in degrees (default: 50); also sets the framing");
   sub->add_option(
-      "--keys", o->keys,
+      "--keys", o.keys,
       "orbit: keys per turn (default: 36); dolly: keys along the move (default: 2); flyover: keys "
       "along each pass (default: 2)");
   sub->add_option(
-      "--clearance", o->clearance,
+      "--clearance", o.clearance,
       "the distance the camera must keep from every surface (default: pathcast check's, 1% of the "
       "scene's bounding-box diagonal)");
-  sub->add_option("--radius", o->radius,
+  sub->add_option("--radius", o.radius,
                   "orbit: horizontal distance from the target (default: the whole scene in view)");
   sub->add_option(
-      "--height", o->height,
+      "--height", o.height,
       "orbit, flyover: the camera's height above the ground, the scene's lowest point without its "
       "ground planes (default: orbit 25 degrees above the target; flyover above the top by 0.3 of "
       "the scene's longer side)");
-  sub->add_option("--turns", o->turns, "orbit: number of turns; a whole number closes the loop (default: 1)");
-  sub->add_option("--target", o->target,
+  sub->add_option("--turns", o.turns, "orbit: number of turns; a whole number closes the loop (default: 1)");
+  sub->add_option("--target", o.target,
                   "orbit, dolly: the point X,Y,Z looked at (default: the centre of the scene's box)");
-  sub->add_option("--from", o->from,
+  sub->add_option("--from", o.from,
                   "dolly: where the move starts, X,Y,Z (default: the whole scene in view, "
                   "from the +Z side, 15 degrees above the target)");
-  sub->add_option("--to", o->to,
+  sub->add_option("--to", o.to,
                   "dolly: where the move ends, X,Y,Z (default: half way from --from to the target)");
   sub->add_option(
-      "--passes", o->passes,
+      "--passes", o.passes,
       "flyover: straight passes over the scene along its longer side, joined by turns (default: 1)");
   sub->footer(
       "The scene's box leaves out its ground planes. The path is checked as `pathcast check` does, with\n"
@@ -284,7 +279,10 @@ Command add_generate_command(CLI::App& cli) {
       "\n"
       "Exit status: 0 written, 1 the path is not clear of the scene (nothing written), 64 bad command\n"
       "line, 65 bad scene data, 66 scene file missing, 73 output cannot be written.\n");
-  return {sub, [o] { return run_generate(*o); }};
 }
+
+}  // namespace
+
+const DefineCommand kDefineGenerate = define_command<GenerateCliOptions, define_generate, run_generate>;
 
 }  // namespace pathcast::app

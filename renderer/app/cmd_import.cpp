@@ -61,22 +61,16 @@ int run_import(const ImportCliOptions& o) {
   return 0;
 }
 
-}  // namespace
-
-Command add_import_command(CLI::App& cli) {
-  auto o = std::make_shared<ImportCliOptions>();
-  CLI::App* sub = cli.add_subcommand(
-      "import", "Write a pathcast camera path from a glTF camera animation or a nerfstudio camera path");
-  sub->add_option("FILE", o->input, "glTF 2.0 (.gltf, .glb) or nerfstudio camera_path.json")->required();
-  sub->add_option("-o,--output", o->output, "the camera path to write (YAML)")->required();
+void define_import(CLI::App* sub, ImportCliOptions& o) {
+  sub->add_option("FILE", o.input, "glTF 2.0 (.gltf, .glb) or nerfstudio camera_path.json")->required();
+  sub->add_option("-o,--output", o.output, "the camera path to write (YAML)")->required();
   sub->add_option(
-      "--camera", o->camera,
+      "--camera", o.camera,
       "glTF: the camera node or camera NAME, or INDEX among the camera nodes (default: the first)");
-  sub->add_option("--up", o->up,
+  sub->add_option("--up", o.up,
                   "the source world's up axis: y (glTF, default) or z (Blender, most nerfstudio scenes)");
-  o->fps_option =
-      sub->add_option("--fps", o->fps, "fps of the written path (default: the source's, else 30)");
-  sub->add_flag("--keyframes", o->keyframes,
+  o.fps_option = sub->add_option("--fps", o.fps, "fps of the written path (default: the source's, else 30)");
+  sub->add_flag("--keyframes", o.keyframes,
                 "nerfstudio: import the editable keyframes instead of the dense camera_path");
   sub->footer(
       "glTF: the camera's animation (translation/rotation/scale channels of the camera node and its\n"
@@ -90,7 +84,10 @@ Command add_import_command(CLI::App& cli) {
       "  pathcast import camera_path.json -o paths/ns.yaml --up z\n"
       "\n"
       "Exit status: 0 ok, 64 bad command line, 65 malformed input, 66 input missing, 73 cannot write.\n");
-  return {sub, [o] { return run_import(*o); }};
 }
+
+}  // namespace
+
+const DefineCommand kDefineImport = define_command<ImportCliOptions, define_import, run_import>;
 
 }  // namespace pathcast::app

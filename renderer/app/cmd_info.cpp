@@ -79,15 +79,13 @@ int run_info(const InfoOptions& o) {
   return 0;
 }
 
+void define_info(CLI::App* sub, InfoOptions& o) {
+  add_scene_argument(*sub, o.scene);
+  sub->footer("Exit status: 0 ok, 65 bad scene data (meshes included), 66 scene or mesh file missing.\n");
+}
+
 }  // namespace
 
-Command add_info_command(CLI::App& cli) {
-  auto o = std::make_shared<InfoOptions>();
-  CLI::App* sub =
-      cli.add_subcommand("info", "Build a scene and print its triangles, bounds, BVH build time and memory");
-  sub->add_option("SCENE", o->scene, "scene file (YAML; see scenes/*.yaml)")->required();
-  sub->footer("Exit status: 0 ok, 65 bad scene data (meshes included), 66 scene or mesh file missing.\n");
-  return {sub, [o] { return run_info(*o); }};
-}
+const DefineCommand kDefineInfo = define_command<InfoOptions, define_info, run_info>;
 
 }  // namespace pathcast::app

@@ -63,19 +63,17 @@ int run_metrics(const MetricsOptions& options) {
   return std::fflush(stdout) == 0 ? 0 : static_cast<int>(ExitCode::CantCreate);
 }
 
+void define_metrics(CLI::App* sub, MetricsOptions& options) {
+  add_path_argument(*sub, options.path, "camera path file (YAML)");
+  sub->add_option("--orientation", options.orientation,
+                  "orientation methods to measure, comma-separated (default: the file's)");
+  sub->add_option("--position", options.position,
+                  "position methods to measure, comma-separated (default: the file's)");
+  sub->add_flag("--json", options.json, "print the metrics as one JSON document instead of a table");
+}
+
 }  // namespace
 
-Command add_metrics_command(CLI::App& cli) {
-  auto options = std::make_shared<MetricsOptions>();
-  CLI::App* sub =
-      cli.add_subcommand("metrics", "Smoothness metrics of a camera path, per interpolation method");
-  sub->add_option("PATH", options->path, "camera path file (YAML)")->required();
-  sub->add_option("--orientation", options->orientation,
-                  "orientation methods to measure, comma-separated (default: the file's)");
-  sub->add_option("--position", options->position,
-                  "position methods to measure, comma-separated (default: the file's)");
-  sub->add_flag("--json", options->json, "print the metrics as one JSON document instead of a table");
-  return {sub, [options] { return run_metrics(*options); }};
-}
+const DefineCommand kDefineMetrics = define_command<MetricsOptions, define_metrics, run_metrics>;
 
 }  // namespace pathcast::app

@@ -150,24 +150,18 @@ int run_render(const RenderCommandOptions& o) {
   return 0;
 }
 
-}  // namespace
-
-Command add_render_command(CLI::App& cli) {
-  auto o = std::make_shared<RenderCommandOptions>();
-  CLI::App* sub =
-      cli.add_subcommand("render", "Render the frames of a camera path through a scene (EXR/PNG, video)");
-  sub->add_option("SCENE", o->scene, "scene file (YAML; see scenes/*.yaml)")->required();
-  sub->add_option("PATH", o->path, "camera path file (YAML; see paths/*.yaml)")->required();
-  o->output_opt =
-      sub->add_option("-o,--output", o->output,
+void define_render(CLI::App* sub, RenderCommandOptions& o) {
+  add_scene_and_path_arguments(*sub, o.scene, o.path);
+  o.output_opt =
+      sub->add_option("-o,--output", o.output,
                       "output pattern, e.g. out/frame_####.exr (# = one digit of the frame number; "
                       "%04d also works; the extension picks EXR or PNG)");
-  add_image_options(*sub, o->r);
-  add_frame_options(*sub, o->r);
-  sub->add_option("--video", o->r.video,
+  add_image_options(*sub, o.r);
+  add_frame_options(*sub, o.r);
+  sub->add_option("--video", o.r.video,
                   "also encode every frame into this video (via ffmpeg; H.264 unless --video-codec)");
-  add_video_options(*sub, o->r);
-  add_check_options(*sub, o->check);
+  add_video_options(*sub, o.r);
+  add_check_options(*sub, o.check);
   sub->footer(
       "Frames are numbered from 0 (frame k shows time t0 + k/fps). A frame whose files all exist is\n"
       "complete and skipped, so an interrupted run resumes where it stopped; --force re-renders.\n"
@@ -183,7 +177,10 @@ Command add_render_command(CLI::App& cli) {
       "\n"
       "Exit status: 0 ok, 1 --check found the path not clear (nothing written), 64 bad command line,\n"
       "65 bad scene/path data, 66 input file missing, 73 output cannot be written, 130/143 interrupted.\n");
-  return {sub, [o] { return run_render(*o); }};
 }
+
+}  // namespace
+
+const DefineCommand kDefineRender = define_command<RenderCommandOptions, define_render, run_render>;
 
 }  // namespace pathcast::app

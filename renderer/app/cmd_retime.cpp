@@ -116,22 +116,17 @@ int run_retime(const RetimeOptions& o) {
   return std::fflush(stdout) == 0 ? 0 : static_cast<int>(ExitCode::CantCreate);
 }
 
-}  // namespace
-
-Command add_retime_command(CLI::App& cli) {
-  auto o = std::make_shared<RetimeOptions>();
-  CLI::App* sub = cli.add_subcommand(
-      "retime", "New key times for a path: the shortest that keep given speed and acceleration limits");
-  sub->add_option("PATH", o->path, "camera path file (YAML; timing: keys)")->required();
-  sub->add_option("-o,--output", o->output, "the re-timed path file to write (YAML)")->required();
-  o->angular_speed_opt =
-      sub->add_option("--max-angular-speed", o->angular_speed, "limit on the angular speed |w|, deg/s");
-  o->angular_accel_opt = sub->add_option("--max-angular-accel", o->angular_accel,
-                                         "limit on the angular acceleration |dw/dt|, deg/s^2");
-  o->speed_opt = sub->add_option("--max-speed", o->speed, "limit on the camera's speed, scene units/s");
-  o->accel_opt =
-      sub->add_option("--max-accel", o->accel, "limit on the camera's acceleration, scene units/s^2");
-  sub->add_flag("--comfort", o->comfort,
+void define_retime(CLI::App* sub, RetimeOptions& o) {
+  add_path_argument(*sub, o.path, "camera path file (YAML; timing: keys)");
+  sub->add_option("-o,--output", o.output, "the re-timed path file to write (YAML)")->required();
+  o.angular_speed_opt =
+      sub->add_option("--max-angular-speed", o.angular_speed, "limit on the angular speed |w|, deg/s");
+  o.angular_accel_opt = sub->add_option("--max-angular-accel", o.angular_accel,
+                                        "limit on the angular acceleration |dw/dt|, deg/s^2");
+  o.speed_opt = sub->add_option("--max-speed", o.speed, "limit on the camera's speed, scene units/s");
+  o.accel_opt =
+      sub->add_option("--max-accel", o.accel, "limit on the camera's acceleration, scene units/s^2");
+  sub->add_flag("--comfort", o.comfort,
                 "without --max-angular-speed: pan no faster than one 16:9 image width (at the path's "
                 "narrowest fov) per 7 s, RED's rule of thumb against judder");
   sub->footer(
@@ -144,7 +139,10 @@ Command add_retime_command(CLI::App& cli) {
       "\n"
       "Exit status: 0 ok, 64 bad command line (a limit that is not positive, none given),\n"
       "65 bad path data, 66 input file missing, 73 output cannot be written.\n");
-  return {sub, [o] { return run_retime(*o); }};
 }
+
+}  // namespace
+
+const DefineCommand kDefineRetime = define_command<RetimeOptions, define_retime, run_retime>;
 
 }  // namespace pathcast::app

@@ -201,25 +201,20 @@ int run_sample(const SampleOptions& o) {
   return 0;
 }
 
-}  // namespace
-
-Command add_sample_command(CLI::App& cli) {
-  auto o = std::make_shared<SampleOptions>();
-  CLI::App* sub = cli.add_subcommand(
-      "sample", "Print the interpolated camera pose along a camera path, one row per frame (CSV or JSON)");
-  sub->add_option("PATH", o->path, "camera path file (YAML; see paths/*.yaml for examples)")->required();
-  o->fps_option = sub->add_option("--fps", o->fps,
-                                  "samples per second (default: the file's fps), starting at the first key");
-  o->times_option =
-      sub->add_option("--times", o->times, "sample exactly at these times in seconds, e.g. 0,0.5,2");
-  o->fps_option->excludes(o->times_option);
-  o->times_option->excludes(o->fps_option);
+void define_sample(CLI::App* sub, SampleOptions& o) {
+  add_path_argument(*sub, o.path, "camera path file (YAML; see paths/*.yaml for examples)");
+  o.fps_option = sub->add_option("--fps", o.fps,
+                                 "samples per second (default: the file's fps), starting at the first key");
+  o.times_option =
+      sub->add_option("--times", o.times, "sample exactly at these times in seconds, e.g. 0,0.5,2");
+  o.fps_option->excludes(o.times_option);
+  o.times_option->excludes(o.fps_option);
   sub->add_option(
-      "--orientation", o->orientation,
+      "--orientation", o.orientation,
       "orientation interpolation: slerp, squad, squad-uniform or c2-spline (default: the file's)");
-  sub->add_option("--position", o->position,
+  sub->add_option("--position", o.position,
                   "position interpolation: linear, bezier or lagrange (default: the file's)");
-  sub->add_option("--format", o->format, "output format: csv (default) or json")
+  sub->add_option("--format", o.format, "output format: csv (default) or json")
       ->check(CLI::IsMember({"csv", "json"}));
   sub->footer(
       "Columns: frame (0-based frame number; with --times the index of the time), t (seconds),\n"
@@ -236,7 +231,10 @@ Command add_sample_command(CLI::App& cli) {
       "  pathcast sample paths/flythrough.yaml --orientation slerp --format json\n"
       "\n"
       "Exit status: 0 ok, 64 bad command line, 65 bad path file, 66 path file missing.\n");
-  return {sub, [o] { return run_sample(*o); }};
 }
+
+}  // namespace
+
+const DefineCommand kDefineSample = define_command<SampleOptions, define_sample, run_sample>;
 
 }  // namespace pathcast::app

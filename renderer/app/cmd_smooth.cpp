@@ -146,28 +146,22 @@ int run_smooth(const SmoothCliOptions& o) {
   return std::fflush(stdout) == 0 ? 0 : static_cast<int>(ExitCode::CantCreate);
 }
 
-}  // namespace
-
-Command add_smooth_command(CLI::App& cli) {
-  auto o = std::make_shared<SmoothCliOptions>();
-  CLI::App* sub = cli.add_subcommand(
-      "smooth",
-      "A smooth path from a dense, jittery camera track, within a distance and an angle of every key");
-  sub->add_option("IN", o->input, "camera path file (YAML; open, timing: keys), e.g. from `pathcast import`")
+void define_smooth(CLI::App* sub, SmoothCliOptions& o) {
+  sub->add_option("IN", o.input, "camera path file (YAML; open, timing: keys), e.g. from `pathcast import`")
       ->required();
-  sub->add_option("-o,--output", o->output, "the smoothed path file to write (YAML)")->required();
-  o->deviation_opt = sub->add_option(
-      "--max-deviation", o->max_deviation,
+  sub->add_option("-o,--output", o.output, "the smoothed path file to write (YAML)")->required();
+  o.deviation_opt = sub->add_option(
+      "--max-deviation", o.max_deviation,
       "largest distance from any input key's position at its time, scene units (default: 1 % of the "
       "diagonal of the keys' bounding box)");
-  sub->add_option("--max-angle-deg", o->max_angle_deg,
+  sub->add_option("--max-angle-deg", o.max_angle_deg,
                   "largest angle from any input key's orientation at its time, degrees (default: 1)");
-  o->keys_opt =
-      sub->add_option("--keys", o->keys,
+  o.keys_opt =
+      sub->add_option("--keys", o.keys,
                       "the number of keys to write, evenly spaced in time (default: the fewest of 2 per "
                       "second, then 1.5 times as many each try, then the input's own keys, that meet "
                       "both bounds)");
-  sub->add_option("--plot", o->plot,
+  sub->add_option("--plot", o.plot,
                   "also write STEM.svg and STEM.png: the angular speed |w(t)| of the input and of the "
                   "smoothed path");
   sub->footer(
@@ -183,7 +177,10 @@ Command add_smooth_command(CLI::App& cli) {
       "Exit status: 0 ok, 64 bad command line (a bound that is not positive, --keys below 2 or above\n"
       "the input's keys, a loop or constant-speed path), 65 bad path data or bounds that cannot be met\n"
       "with the keys given, 66 input file missing, 73 output cannot be written.\n");
-  return {sub, [o] { return run_smooth(*o); }};
 }
+
+}  // namespace
+
+const DefineCommand kDefineSmooth = define_command<SmoothCliOptions, define_smooth, run_smooth>;
 
 }  // namespace pathcast::app

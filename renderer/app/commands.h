@@ -1,4 +1,5 @@
-// Every subcommand registers itself in register_commands (commands.cpp).
+// Every subcommand, one per file (app/cmd_*.cpp) that defines its
+// kDefineNAME; register_commands makes them from the table in commands.cpp.
 #pragma once
 
 #include <vector>
@@ -7,21 +8,21 @@
 
 namespace pathcast::app {
 
+// Adds every subcommand to `cli`, in the order of the help.
 void register_commands(CLI::App& cli, std::vector<Command>& out);
 
-// One per subcommand file (app/cmd_*.cpp).
-Command add_sample_command(CLI::App& cli);
-Command add_metrics_command(CLI::App& cli);
-Command add_render_command(CLI::App& cli);
-Command add_info_command(CLI::App& cli);
-Command add_demo_command(CLI::App& cli);
-Command add_compare_command(CLI::App& cli);
-Command add_batch_command(CLI::App& cli);
-Command add_import_command(CLI::App& cli);
-Command add_export_command(CLI::App& cli);
-Command add_check_command(CLI::App& cli);
-Command add_retime_command(CLI::App& cli);
-Command add_generate_command(CLI::App& cli);
-Command add_smooth_command(CLI::App& cli);
+extern const DefineCommand kDefineSample;
+extern const DefineCommand kDefineMetrics;
+extern const DefineCommand kDefineRender;
+extern const DefineCommand kDefineInfo;
+extern const DefineCommand kDefineDemo;
+extern const DefineCommand kDefineCompare;
+extern const DefineCommand kDefineBatch;
+extern const DefineCommand kDefineImport;
+extern const DefineCommand kDefineExport;
+extern const DefineCommand kDefineCheck;
+extern const DefineCommand kDefineRetime;
+extern const DefineCommand kDefineGenerate;
+extern const DefineCommand kDefineSmooth;
 
 }  // namespace pathcast::app
