@@ -16,6 +16,7 @@
 #include "app/check_report.h"
 #include "app/commands.h"
 #include "app/generate_settings.h"
+#include "app/run_support.h"
 #include "app/version.h"
 #include "base/error.h"
 #include "base/format.h"
@@ -24,7 +25,6 @@
 #include "io/diagnostics.h"
 #include "io/path_loader.h"
 #include "io/scene_loader.h"
-#include "output/atomic_file.h"
 #include "path/camera_path.h"
 #include "path/rotation_forms.h"
 #include "render/embree_scene.h"
@@ -212,15 +212,7 @@ int run_generate(const GenerateCliOptions& o) {
 
     // 4. Write what loads back as a path (a failure here is a bug).
     g.notes = header_notes(o, plan, g, clearance, report.min_clearance.distance);
-    const std::string text = generate::write_generated_yaml(g);
-    io::Diagnostics reload;
-    try {
-      io::parse_camera_path(text, o.output, reload);
-    } catch (const Error& e) {
-      throw Error(ExitCode::Internal, "the generated path does not load back (a bug): " + e.formatted());
-    }
-    output::write_file_atomically(o.output,
-                                  {reinterpret_cast<const unsigned char*>(text.data()), text.size()});
+    write_path_file(o.output, generate::write_generated_yaml(g), "the generated path");
     std::fprintf(
         stderr,
         "pathcast: wrote %s: %s %s, %zu keys, %s s at %s fps (%d frames), clear by %.4g (clearance %.4g)\n",

@@ -12,12 +12,12 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/run_support.h"
 #include "base/error.h"
 #include "base/format.h"
 #include "interop/path_writer.h"
 #include "io/diagnostics.h"
 #include "io/path_loader.h"
-#include "output/atomic_file.h"
 #include "path/metrics.h"
 #include "path/smoothing.h"
 #include "plot/plot_output.h"
@@ -112,17 +112,9 @@ int run_smooth(const SmoothCliOptions& o) {
                            shortest(options.max_deviation), shortest(o.max_angle_deg)),
                fmt::format("(largest found: {:.6g} units at t = {} s, {:.6g} deg at t = {} s).", d.position,
                            key_time(d.position_key), d.angle / kDeg, key_time(d.angle_key))};
-  const std::string text = interop::write_path_yaml(out);
-  // What we write must load back as the path we measured.
-  io::Diagnostics reload;
-  try {
-    io::parse_camera_path(text, o.output, reload);
-  } catch (const Error& e) {
-    throw Error(ExitCode::Internal, "the smoothed path does not load back (a bug): " + e.formatted());
-  }
-
   const Measures before = measure(input, input), after = measure(result.spec, input);
-  output::write_file_atomically(o.output, {reinterpret_cast<const unsigned char*>(text.data()), text.size()});
+  // What we write must load back as the path we measured.
+  write_path_file(o.output, interop::write_path_yaml(out), "the smoothed path");
   if (!o.plot.empty()) {
     // The smoothed path first: the plot marks its keys (a dense input's would hide the curves).
     const path::CameraPath before_curve(input), after_curve(result.spec);
