@@ -45,13 +45,24 @@ path::CameraPath make_camera(const path::PathSpec& spec, const std::string& file
   return path::CameraPath(spec, orientation.value_or(spec.orientation), position.value_or(spec.position));
 }
 
-int run_render(const RenderCommandOptions& o) {
+// Step 1: what the command line alone decides (exit 64), before any file is read.
+struct CommandLine {
+  int threads = 0;
+  std::optional<path::OrientationMethod> orientation;
+  std::optional<path::PositionMethod> position;
+  output::ExrCompression exr_compression = output::ExrCompression::Zip;
+  VideoChoice video;
+  output::VideoCodec codec = output::VideoCodec::H264;
+  std::optional<output::OutputPattern> pattern;  // none with --no-output
+};
+
+CommandLine read_command_line(const RenderCommandOptions& o) {
   const RenderOptions& r = o.r;
-  // 1. The command line alone (exit 64), before any file is read.
-  const int threads = threads_option(r);
-  const auto orientation = orientation_option(r);
-  const auto position = position_option(r);
-  const output::ExrCompression exr_compression = exr_compression_option(r);
+  CommandLine line;
+  line.threads = threads_option(r);
+  line.orientation = orientation_option(r);
+  line.position = position_option(r);
+  line.exr_compression = exr_compression_option(r);
   apply_image_options(r, scene::RenderSettings{});  // --width … --aovs, before any file is read
   const bool has_output = o.output_opt->count() > 0;
   if (r.no_output && has_output)
@@ -63,71 +74,47 @@ int run_render(const RenderCommandOptions& o) {
     throw_usage_error("--png/--exr add output files; --no-output writes none");
   if (r.no_output && !r.video.empty())
     throw_usage_error("--video encodes the frame files; --no-output writes none");
-  const VideoChoice video = video_option(r);
-  const output::VideoCodec codec = video.codec.value_or(output::VideoCodec::H264);
-  if (r.video.empty() && (video.codec || video.crf))
-    throw_usage_error(std::string(video.codec ? "--video-codec" : "--crf") +
+  line.video = video_option(r);
+  line.codec = line.video.codec.value_or(output::VideoCodec::H264);
+  if (r.video.empty() && (line.video.codec || line.video.crf))
+    throw_usage_error(std::string(line.video.codec ? "--video-codec" : "--crf") +
                       " sets how the video is encoded: give --video FILE too");
   if (!r.video.empty())
-    if (auto problem = output::container_problem(codec, r.video, "--video")) throw_usage_error(*problem);
-  std::optional<output::OutputPattern> pattern;
-  if (!r.no_output) pattern.emplace(o.output, r.png, r.exr);
+    if (auto problem = output::container_problem(line.codec, r.video, "--video")) throw_usage_error(*problem);
+  if (!r.no_output) line.pattern.emplace(o.output, r.png, r.exr);
   validate_check_options(o.check);
+  return line;
+}
 
-  // 2. The input files (65, 66).
-  io::Diagnostics diagnostics;
-  const scene::SceneDescription description = io::load_scene(o.scene, diagnostics);
-  const path::PathSpec spec = io::load_camera_path(o.path, diagnostics);
-  diagnostics.print(stderr);
-  const path::CameraPath camera = make_camera(spec, o.path, orientation, position);
-  const scene::RenderSettings settings = apply_image_options(r, description.render);
+// --video encodes every frame of the path, so this run must render them all (64).
+void check_video_frames(const RenderOptions& r, const FrameSelection& selection, int frame_count) {
+  if (r.video.empty()) return;
+  if (selection.shard.count > 1)
+    throw_usage_error(
+        "--video encodes every frame of the path, but this run renders shard " +
+        std::to_string(selection.shard.index) + "/" + std::to_string(selection.shard.count) + " (from " +
+        selection.shard.source +
+        "); render the shards without --video, then run once more with --video (complete frames "
+        "are skipped)");
+  if (static_cast<int>(selection.frames.size()) != frame_count)
+    throw_usage_error("--video encodes every frame of the path, but --frames selects " +
+                      std::to_string(selection.frames.size()) + " of its " + std::to_string(frame_count) +
+                      " frames");
+}
 
-  // 3. Which frames, into which files (64, 73).
-  const FrameSelection selection =
-      select_frames(frames_option(r), shard_option(r), scheduler_environment(), camera.frame_count());
-  if (pattern) pattern->check_frame_count(selection.frames.size());
-  if (!r.video.empty()) {
-    if (selection.shard.count > 1)
-      throw_usage_error(
-          "--video encodes every frame of the path, but this run renders shard " +
-          std::to_string(selection.shard.index) + "/" + std::to_string(selection.shard.count) + " (from " +
-          selection.shard.source +
-          "); render the shards without --video, then run once more with --video (complete frames "
-          "are skipped)");
-    if (static_cast<int>(selection.frames.size()) != camera.frame_count())
-      throw_usage_error("--video encodes every frame of the path, but --frames selects " +
-                        std::to_string(selection.frames.size()) + " of its " +
-                        std::to_string(camera.frame_count()) + " frames");
-  }
-  RenderRequest request{camera,
-                        settings,
-                        selection.frames,
-                        pattern,
-                        r.force,
-                        r.video.empty() ? std::nullopt : std::optional<std::filesystem::path>(r.video),
-                        r.quiet ? ProgressMode::Quiet : ProgressMode::Auto,
-                        exr_compression,
-                        codec,
-                        video.crf};
-  check_outputs_writable(request);
-
-  // --check: the path against the scene before anything is written (exit 1).
-  const auto limit = thread_limit(threads);
-  std::optional<render::EmbreeScene> scene;
-  if (o.check.enabled) {
-    scene.emplace(description);
-    if (!passes_check(o.check, *scene, camera, o.scene + " x " + o.path)) return kCheckFailed;
-  }
-
-  // 4. Resume: skip what is complete, clean what an interrupted run left.
+// Steps 4 and 5: resume (skip what is complete, clean what an interrupted
+// run left), then the scene, built once (`scene` holds it if --check
+// built it), and the frames and the video. Returns the exit status.
+int render_remaining(const RenderCommandOptions& o, const RenderRequest& request,
+                     const scene::SceneDescription& description, std::optional<render::EmbreeScene>& scene) {
+  const bool quiet = o.r.quiet;
   const StopOnSignals stop;
   const FramePlan plan = plan_frames(request);
   remove_stale_temporaries(request);
-  if (!r.quiet && !plan.complete.empty())
+  if (!quiet && !plan.complete.empty())
     std::fprintf(stderr, "pathcast: %zu of %zu frames already complete, skipped (--force re-renders them)\n",
                  plan.complete.size(), request.frames.size());
 
-  // 5. The scene, built once, and the frames.
   JobResult result;
   if (!plan.to_render.empty()) {
     if (!scene) scene.emplace(description);
@@ -143,11 +130,51 @@ int run_render(const RenderCommandOptions& o) {
     return StopOnSignals::exit_status(sig);
   }
   encode_job_video(request);
-  if (!r.quiet)
+  if (!quiet)
     std::fprintf(stderr, "pathcast: rendered %d frame%s in %.2fs%s%s\n", result.rendered,
                  result.rendered == 1 ? "" : "s", result.seconds, request.video ? ", video " : "",
                  request.video ? request.video->c_str() : "");
   return 0;
+}
+
+int run_render(const RenderCommandOptions& o) {
+  const RenderOptions& r = o.r;
+  // 1. The command line alone (exit 64), before any file is read.
+  const CommandLine line = read_command_line(o);
+
+  // 2. The input files (65, 66).
+  io::Diagnostics diagnostics;
+  const scene::SceneDescription description = io::load_scene(o.scene, diagnostics);
+  const path::PathSpec spec = io::load_camera_path(o.path, diagnostics);
+  diagnostics.print(stderr);
+  const path::CameraPath camera = make_camera(spec, o.path, line.orientation, line.position);
+  const scene::RenderSettings settings = apply_image_options(r, description.render);
+
+  // 3. Which frames, into which files (64, 73).
+  const FrameSelection selection =
+      select_frames(frames_option(r), shard_option(r), scheduler_environment(), camera.frame_count());
+  if (line.pattern) line.pattern->check_frame_count(selection.frames.size());
+  check_video_frames(r, selection, camera.frame_count());
+  const RenderRequest request{camera,
+                              settings,
+                              selection.frames,
+                              line.pattern,
+                              r.force,
+                              r.video.empty() ? std::nullopt : std::optional<std::filesystem::path>(r.video),
+                              r.quiet ? ProgressMode::Quiet : ProgressMode::Auto,
+                              line.exr_compression,
+                              line.codec,
+                              line.video.crf};
+  check_outputs_writable(request);
+
+  // --check: the path against the scene before anything is written (exit 1).
+  const auto limit = thread_limit(line.threads);
+  std::optional<render::EmbreeScene> scene;
+  if (o.check.enabled) {
+    scene.emplace(description);
+    if (!passes_check(o.check, *scene, camera, o.scene + " x " + o.path)) return kCheckFailed;
+  }
+  return render_remaining(o, request, description, scene);
 }
 
 void define_render(CLI::App* sub, RenderCommandOptions& o) {
