@@ -144,24 +144,22 @@ void require_tag(const YamlNode& root) {
 
 }  // namespace
 
+namespace {
+
+// Every field of JobOptions, for merge_options: a new option is one more entry.
+constexpr std::tuple kOptionFields{
+    &JobOptions::width,       &JobOptions::height,   &JobOptions::spp,     &JobOptions::integrator,
+    &JobOptions::orientation, &JobOptions::position, &JobOptions::frames,  &JobOptions::png,
+    &JobOptions::exr,         &JobOptions::aovs,     &JobOptions::denoise, &JobOptions::video_codec,
+    &JobOptions::crf,
+};
+
+}  // namespace
+
 JobOptions merge_options(const JobOptions& base, const JobOptions& over) {
   JobOptions out = base;
-  auto take = [](auto& into, const auto& from) {
-    if (from) into = from;
-  };
-  take(out.width, over.width);
-  take(out.height, over.height);
-  take(out.spp, over.spp);
-  take(out.integrator, over.integrator);
-  take(out.orientation, over.orientation);
-  take(out.position, over.position);
-  take(out.frames, over.frames);
-  take(out.png, over.png);
-  take(out.exr, over.exr);
-  take(out.aovs, over.aovs);
-  take(out.denoise, over.denoise);
-  take(out.video_codec, over.video_codec);
-  take(out.crf, over.crf);
+  std::apply([&](auto... field) { ((over.*field ? void(out.*field = over.*field) : void()), ...); },
+             kOptionFields);
   return out;
 }
 
