@@ -87,6 +87,19 @@ struct FovOf {
   }
 };
 
+// A key at time t with pose p; its orientation waits in r.qs for the signs
+// to be made canonical over all keys.
+void add_key(double t, const Pose& p, double fov_deg, ReadPoses& r, path::PathSpec& spec) {
+  path::Keyframe key;
+  key.t = t;
+  key.position = p.position;
+  key.fov_deg = fov_deg;
+  r.qs.push_back(p.orientation);
+  spec.keys.push_back(key);
+  r.max_dev = std::max(r.max_dev, p.deviation);
+  r.off += p.deviation > 1e-9;
+}
+
 // The dense 'camera_path': one key per rendered frame.
 ReadPoses read_dense(const JsonRef& root, const JsonRef& dense, const ImportOptions& options,
                      const glm::dquat& to_world, const FovOf& fov_of, bool cycle, path::PathSpec& spec) {
@@ -105,15 +118,9 @@ ReadPoses read_dense(const JsonRef& root, const JsonRef& dense, const ImportOpti
     start =
         pc->get("start_time").number([](double v) { return std::abs(v) <= kMaxTime; }, "a time in seconds");
   for (std::size_t k = 0; k < frames.size(); ++k) {
+    // The matrix before the fov: an entry wrong in both is reported by its matrix.
     const Pose p = read_matrix(frames[k].get("camera_to_world"), to_world);
-    path::Keyframe key;
-    key.t = start + static_cast<double>(k) / file_fps;
-    key.position = p.position;
-    key.fov_deg = fov_of(frames[k]);
-    r.qs.push_back(p.orientation);
-    spec.keys.push_back(key);
-    r.max_dev = std::max(r.max_dev, p.deviation);
-    r.off += p.deviation > 1e-9;
+    add_key(start + static_cast<double>(k) / file_fps, p, fov_of(frames[k]), r, spec);
   }
   spec.fps = options.fps.value_or(file_fps);
   // ns-render shows frame i at i/N of a cycle: the seam frame is not repeated,
@@ -162,14 +169,7 @@ ReadPoses read_keyframes(const JsonRef& root, const JsonRef& keyframes, const Im
     if (transitions && i > 0) t += transition_into(keys[i]);
     if (!transitions) t = i * seconds / static_cast<double>(cycle ? keys.size() : keys.size() - 1);
     const Pose p = read_matrix(keys[i].get("matrix"), to_world);
-    path::Keyframe key;
-    key.t = t;
-    key.position = p.position;
-    key.fov_deg = fov_of(keys[i]);
-    r.qs.push_back(p.orientation);
-    spec.keys.push_back(key);
-    r.max_dev = std::max(r.max_dev, p.deviation);
-    r.off += p.deviation > 1e-9;
+    add_key(t, p, fov_of(keys[i]), r, spec);
   }
   spec.loop = cycle;
   if (cycle) spec.duration = transitions ? t + transition_into(keys[0]) : seconds;
