@@ -113,9 +113,22 @@ std::string load_buffer(const JsonRef& buffer, const std::string& file, const st
 }
 
 struct ComponentType {
-  std::size_t size;
+  std::size_t size;  // bytes; 0 for a type not read
   bool is_float;
   bool is_signed;
+};
+
+// The glTF componentType codes animation data may use, and how to read them.
+struct ComponentCode {
+  std::int64_t code;
+  ComponentType type;
+};
+constexpr ComponentCode kComponentTypes[] = {
+    {5126, {4, true, true}},    // float
+    {5120, {1, false, true}},   // byte
+    {5121, {1, false, false}},  // unsigned byte
+    {5122, {2, false, true}},   // short
+    {5123, {2, false, false}},  // unsigned short
 };
 
 }  // namespace
@@ -202,26 +215,9 @@ std::vector<double> GltfDocument::read_accessor(const JsonRef& from, const std::
     a.get("type").fail_expected("\"" + type + "\" (as " + from.pointer() + " needs)");
   const std::int64_t ct =
       a.get("componentType").integer([](std::int64_t) { return true; }, "a component type");
-  ComponentType c{};
-  switch (ct) {
-    case 5126:
-      c = {4, true, true};
-      break;
-    case 5120:
-      c = {1, false, true};
-      break;
-    case 5121:
-      c = {1, false, false};
-      break;
-    case 5122:
-      c = {2, false, true};
-      break;
-    case 5123:
-      c = {2, false, false};
-      break;
-    default:
-      c = {0, false, false};
-  }
+  ComponentType c{0, false, false};
+  for (const ComponentCode& known : kComponentTypes)
+    if (known.code == ct) c = known.type;
   const bool normalized = a.find("normalized") && a.get("normalized").boolean();
   if (c.size == 0 || (!c.is_float && !(normalized_ok && normalized)))
     a.get("componentType")
