@@ -43,6 +43,22 @@ void print_block(std::FILE* out, const std::string& title, const std::vector<std
   }
 }
 
+// The table's columns: one per measured method.
+template <class M>
+std::vector<std::string> method_columns(const std::vector<M>& methods) {
+  std::vector<std::string> columns;
+  for (const M& m : methods) columns.emplace_back(path::to_string(m.method));
+  return columns;
+}
+
+// A row's values: `field` of each method's metrics.
+template <class M, class Field>
+std::vector<double> per_method(const std::vector<M>& methods, Field field) {
+  std::vector<double> v;
+  for (const M& m : methods) v.push_back(field(m));
+  return v;
+}
+
 }  // namespace
 
 // "key 2 (t=3.5 s)" for each interior key, in the order of the jump lists.
@@ -59,13 +75,7 @@ std::vector<std::string> key_labels(const path::CameraPath& path, int keys) {
 void print_metrics_table(std::FILE* out, const output::MetricsReport& report,
                          const std::vector<std::string>& keys) {
   std::fprintf(out, "%s: %d keys, %g s\n\n", report.path.c_str(), report.keys, report.duration);
-  std::vector<std::string> columns;
-  for (const auto& m : report.orientation) columns.emplace_back(path::to_string(m.method));
-  auto orientation = [&](auto field) {
-    std::vector<double> v;
-    for (const auto& m : report.orientation) v.push_back(field(m));
-    return v;
-  };
+  auto orientation = [&](auto field) { return per_method(report.orientation, field); };
   using O = path::OrientationMetrics;
   std::vector<Row> rows = {
       {"max omega jump [rad/s]", orientation([](const O& m) { return m.max_omega_jump; })},
@@ -83,15 +93,9 @@ void print_metrics_table(std::FILE* out, const output::MetricsReport& report,
   for (std::size_t k = 0; k < keys.size(); ++k)
     rows.push_back(
         {"omega jump, " + keys[k] + " [rad/s]", orientation([k](const O& m) { return m.omega_jumps[k]; })});
-  print_block(out, "orientation", columns, rows);
+  print_block(out, "orientation", method_columns(report.orientation), rows);
 
-  columns.clear();
-  for (const auto& m : report.position) columns.emplace_back(path::to_string(m.method));
-  auto position = [&](auto field) {
-    std::vector<double> v;
-    for (const auto& m : report.position) v.push_back(field(m));
-    return v;
-  };
+  auto position = [&](auto field) { return per_method(report.position, field); };
   using P = path::PositionMetrics;
   rows = {
       {"max velocity jump [units/s]", position([](const P& m) { return m.max_velocity_jump; })},
@@ -109,7 +113,7 @@ void print_metrics_table(std::FILE* out, const output::MetricsReport& report,
     rows.push_back({"velocity jump, " + keys[k] + " [units/s]",
                     position([k](const P& m) { return m.velocity_jumps[k]; })});
   std::fputc('\n', out);
-  print_block(out, "position", columns, rows);
+  print_block(out, "position", method_columns(report.position), rows);
   std::fputs(
       "\nLDLJ and SPARC are of the speed profile; higher is smoother. LDLJ integrates inside segments\n"
       "only (+inf: no jerk there; the jumps at keys are the rows above). 'As seen': of the profile\n"
