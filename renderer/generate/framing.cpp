@@ -26,9 +26,7 @@ bool frames_box(const SceneBox& box, const glm::dvec3& camera, double tan_v, dou
   const glm::dvec3 f = glm::normalize(centre - camera);
   const glm::dvec3 r = glm::normalize(glm::cross(f, glm::dvec3(0, 1, 0))), u = glm::cross(r, f);
   for (int c = 0; c < 8; ++c) {
-    const glm::dvec3 p{c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y,
-                       c & 4 ? box.max.z : box.min.z};
-    const glm::dvec3 d = p - camera;
+    const glm::dvec3 d = box.corner(c) - camera;
     const double z = glm::dot(d, f);
     if (z <= 0.0 || std::abs(glm::dot(d, u)) > tan_v * z || std::abs(glm::dot(d, r)) > tan_h * z)
       return false;

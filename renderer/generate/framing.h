@@ -15,6 +15,10 @@ struct SceneBox {
   // Half the diagonal: the radius of a sphere around the box.
   double radius() const;
   double ground() const { return min.y; }  // heights are measured from here
+  // Corner c of 8: bit 0 picks max.x over min.x, bit 1 max.y, bit 2 max.z.
+  glm::dvec3 corner(int c) const {
+    return {c & 1 ? max.x : min.x, c & 2 ? max.y : min.y, c & 4 ? max.z : min.z};
+  }
 };
 
 // The distance from the box's centre at which the sphere around the box

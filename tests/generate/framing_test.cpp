@@ -24,9 +24,7 @@ double fill(const SceneBox& box, double distance, double fov, double aspect, dou
     const glm::dvec3 f = glm::normalize(box.centre() - cam);
     const glm::dvec3 r = glm::normalize(glm::cross(f, glm::dvec3(0, 1, 0))), u = glm::cross(r, f);
     for (int c = 0; c < 8; ++c) {
-      const glm::dvec3 p{c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y,
-                         c & 4 ? box.max.z : box.min.z};
-      const glm::dvec3 d = p - cam;
+      const glm::dvec3 d = box.corner(c) - cam;
       const double z = glm::dot(d, f);
       worst =
           std::max({worst, std::abs(glm::dot(d, u)) / z / t, std::abs(glm::dot(d, r)) / z / (t * aspect)});
