@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "fuzz_check.h"
+#include "fuzz_loader.h"
 #include "io/diagnostics.h"
 #include "io/jobs_loader.h"
 #include "io/scene_loader.h"
@@ -128,18 +129,14 @@ bool same(const io::JobsFile& a, const io::JobsFile& b) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   g_text = text;
-  io::JobsFile jobs;
   io::Diagnostics diagnostics;
-  const bool ok = pathcast::fuzz::accepts(
-      "parse_jobs", [&] { jobs = io::parse_jobs(text, "fuzz/jobs.yaml", diagnostics); }, text);
-  for (const io::Diagnostic& d : diagnostics.warnings()) {
-    const std::string line = io::format_warning(d);
-    PATHCAST_FUZZ_CHECK(line.find('\n') == std::string::npos, "warning is not one line: " + line);
-  }
-  if (!ok) return 0;
-  check_jobs(jobs);
+  const auto jobs = pathcast::fuzz::load("parse_jobs", text,
+                                         [&] { return io::parse_jobs(text, "fuzz/jobs.yaml", diagnostics); });
+  pathcast::fuzz::check_warnings(diagnostics, false);
+  if (!jobs) return 0;
+  check_jobs(*jobs);
   io::Diagnostics again;
-  PATHCAST_FUZZ_CHECK(same(jobs, io::parse_jobs(text, "fuzz/jobs.yaml", again)),
+  PATHCAST_FUZZ_CHECK(same(*jobs, io::parse_jobs(text, "fuzz/jobs.yaml", again)),
                       "the same text read twice gave two jobs files");
   return 0;
 }

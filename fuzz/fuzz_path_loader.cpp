@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "fuzz_check.h"
+#include "fuzz_loader.h"
 #include "io/diagnostics.h"
 #include "io/path_loader.h"
 #include "path/camera_path.h"
@@ -165,16 +166,12 @@ void evaluate(const path::PathSpec& spec) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  path::PathSpec spec;
   io::Diagnostics diagnostics;
-  const bool ok = pathcast::fuzz::accepts(
-      "parse_camera_path", [&] { spec = io::parse_camera_path(text, "fuzz.yaml", diagnostics); }, text);
-  for (const io::Diagnostic& d : diagnostics.warnings()) {
-    const std::string line = io::format_warning(d);
-    PATHCAST_FUZZ_CHECK(line.find('\n') == std::string::npos, "warning is not one line: " + line);
-    PATHCAST_FUZZ_CHECK(d.where.line >= 1 && d.where.column >= 1, "warning without a place: " + line);
-  }
-  if (!ok) return 0;
+  const auto loaded = pathcast::fuzz::load(
+      "parse_camera_path", text, [&] { return io::parse_camera_path(text, "fuzz.yaml", diagnostics); });
+  pathcast::fuzz::check_warnings(diagnostics, true);
+  if (!loaded) return 0;
+  const path::PathSpec& spec = *loaded;
   check_spec(spec);
   // The same text reads the same way twice (no hidden state in the loader).
   io::Diagnostics again;

@@ -20,6 +20,7 @@
 #include <variant>
 
 #include "fuzz_check.h"
+#include "fuzz_loader.h"
 #include "io/diagnostics.h"
 #include "io/scene_loader.h"
 #include "render/embree_scene.h"
@@ -216,11 +217,11 @@ void render_frames(const sc::SceneDescription& description, const sc::SceneGeome
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  sc::SceneDescription description;
   io::Diagnostics diagnostics;
-  const bool ok = pathcast::fuzz::accepts(
-      "parse_scene", [&] { description = io::parse_scene(text, "fuzz.yaml", diagnostics); }, text);
-  if (!ok) return 0;
+  const auto loaded = pathcast::fuzz::load("parse_scene", text,
+                                           [&] { return io::parse_scene(text, "fuzz.yaml", diagnostics); });
+  if (!loaded) return 0;
+  const sc::SceneDescription& description = *loaded;
   check_description(description);
   io::Diagnostics again;
   PATHCAST_FUZZ_CHECK(same(description, io::parse_scene(text, "fuzz.yaml", again)),
