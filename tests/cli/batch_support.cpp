@@ -7,7 +7,6 @@
 
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 extern char** environ;
@@ -17,13 +16,6 @@ namespace pathcast::testing {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 bool is_scheduler_variable(const std::string& entry) {
   for (const char* name : {"SLURM_ARRAY_", "JOB_COMPLETION_INDEX=", "PATHCAST_SHARDS="})
@@ -80,8 +72,8 @@ RunResult run_batch_env(const std::vector<std::string>& args, const EnvOverrides
   const pid_t pid = spawn(args, base + ".out", base + ".err", env);
   RunResult r;
   r.status = wait_exit_status(pid);
-  r.out = slurp(base + ".out");
-  r.err = slurp(base + ".err");
+  r.out = read_bytes(base + ".out");
+  r.err = read_bytes(base + ".err");
   fs::remove(base + ".out");
   fs::remove(base + ".err");
   return r;
@@ -104,7 +96,7 @@ std::map<std::string, std::string> final_files(const fs::path& dir) {
     if (!e.is_regular_file()) continue;
     const std::string name = e.path().filename().string();
     if (is_temporary(name) || name.find(".summary") != std::string::npos || name == "jobs.yaml") continue;
-    out[fs::relative(e.path(), dir).string()] = slurp(e.path());
+    out[fs::relative(e.path(), dir).string()] = read_bytes(e.path());
   }
   return out;
 }
@@ -126,7 +118,7 @@ std::vector<std::string> temporaries(const fs::path& dir) {
 
 nlohmann::json read_json(const fs::path& file) {
   try {
-    return nlohmann::json::parse(slurp(file));
+    return nlohmann::json::parse(read_bytes(file));
   } catch (const std::exception& e) {
     throw std::runtime_error("cannot read JSON " + file.string() + ": " + e.what());
   }

@@ -13,7 +13,6 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -45,13 +44,6 @@ keys:
 constexpr int kW = 64, kH = 36;
 
 fs::path scene_file() { return fs::path(PATHCAST_SOURCE_DIR) / "scenes" / "primitives.yaml"; }
-
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 struct Rgb8 {
   int width = 0, height = 0;
@@ -201,7 +193,7 @@ TEST_F(CompareCli, VideoPanelsMetricsPlotsAndResume) {
 
   // 3. metrics.json: the shape of docs/outputs.md#metricsjson, one entry per method, and the jumps at
   //    the inner keys (t = 0.5, 1.5) where the maths puts them.
-  const nlohmann::json metrics = nlohmann::json::parse(slurp(out / "metrics.json"), nullptr, false);
+  const nlohmann::json metrics = nlohmann::json::parse(read_bytes(out / "metrics.json"), nullptr, false);
   ASSERT_FALSE(metrics.is_discarded());
   EXPECT_EQ(metrics["keys"], 4);
   EXPECT_DOUBLE_EQ(metrics["duration"].get<double>(), 2.0);
@@ -231,7 +223,7 @@ TEST_F(CompareCli, VideoPanelsMetricsPlotsAndResume) {
 
   // 4. The plots: SVG well-formed with one curve per method, PNG readable.
   for (const char* stem : {"angular_speed", "angular_accel", "path_topdown"}) {
-    const std::string svg = slurp(out / (std::string(stem) + ".svg"));
+    const std::string svg = read_bytes(out / (std::string(stem) + ".svg"));
     const auto doc = pathcast::plot::testing::XmlParser(svg).parse();
     ASSERT_TRUE(doc.ok) << stem << ": " << doc.error;
     EXPECT_EQ(doc.root.name, "svg");
@@ -245,7 +237,8 @@ TEST_F(CompareCli, VideoPanelsMetricsPlotsAndResume) {
   // One curve per method, named by it (|ω| and |α|), and one group of view
   // arrows per method on the shared position curve (top-down).
   auto named_elements = [&](const char* stem, const char* tag, const std::string& cls) {
-    const auto doc = pathcast::plot::testing::XmlParser(slurp(out / (std::string(stem) + ".svg"))).parse();
+    const auto doc =
+        pathcast::plot::testing::XmlParser(read_bytes(out / (std::string(stem) + ".svg"))).parse();
     std::vector<std::string> found;
     for (const auto* e : doc.root.find_all(tag))
       if (e->attr("class") == cls) found.push_back(e->attr("data-name"));
@@ -258,12 +251,12 @@ TEST_F(CompareCli, VideoPanelsMetricsPlotsAndResume) {
 
   // 5. Resume: the same command renders and composes nothing, and keeps
   //    the frames byte for byte.
-  const std::string before = slurp(out / "compare" / "frame_0005.png");
+  const std::string before = read_bytes(out / "compare" / "frame_0005.png");
   const RunResult again = run_pathcast(args);
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_EQ(count(again.err, ": 0 frames to render"), 3) << again.err;
   EXPECT_NE(again.err.find("composing 0 frames"), std::string::npos) << again.err;
-  EXPECT_EQ(slurp(out / "compare" / "frame_0005.png"), before);
+  EXPECT_EQ(read_bytes(out / "compare" / "frame_0005.png"), before);
 }
 
 TEST_F(CompareCli, UsageAndInputErrors) {

@@ -6,9 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "run_pathcast.h"  // read_bytes
+
 namespace pathcast::testing {
 
-std::string read_bytes(const std::filesystem::path& file);
 void write_text(const std::filesystem::path& file, const std::string& text);
 
 // The files of `dir` (names only), sorted.

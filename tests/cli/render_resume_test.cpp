@@ -2,16 +2,13 @@
 // deleted in between is rendered again, --force re-renders, stale
 // temporaries of the run's frames are removed, and SIGINT/SIGTERM stop
 // after the current frame with 130/143 and leave only complete frames.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -19,8 +16,6 @@
 
 #include "render_images.h"
 #include "run_pathcast.h"
-
-extern char** environ;
 
 namespace {
 
@@ -96,24 +91,6 @@ TEST(RenderResume, RemovesStaleTemporariesOfItsOwnFramesOnly) {
                                                      "f_0002.png", "f_0003.png"}));
 }
 
-// Starts pathcast in the background, output to files.
-pid_t spawn(const std::vector<std::string>& args, const fs::path& err) {
-  std::vector<std::string> text{std::getenv("PATHCAST_EXE")};
-  text.insert(text.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : text) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, text[0].c_str(), &actions, nullptr, argv.data(), environ) != 0) pid = -1;
-  posix_spawn_file_actions_destroy(&actions);
-  return pid;
-}
-
 int wait_status(pid_t pid) {
   int w = 0;
   while (::waitpid(pid, &w, 0) < 0) {
@@ -123,8 +100,7 @@ int wait_status(pid_t pid) {
 
 // Signals a run once its first frame is on disk; returns the exit status.
 int interrupt_run(const std::vector<std::string>& args, const fs::path& dir, int sig, const fs::path& err) {
-  const pid_t pid = spawn(args, err);
-  if (pid < 0) return -1;
+  const pid_t pid = spawn_pathcast(args, "/dev/null", err.string());
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   while (!fs::exists(dir / "f_0000.png") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));

@@ -67,7 +67,7 @@ TEST(TextureCli, AlbedoShowsTheTextureAndThreadsDoNotChangeABit) {
                                  "0", "--threads", threads, "--aovs", "albedo", "--quiet"});
     ASSERT_EQ(r.status, 0) << r.err;
   }
-  EXPECT_EQ(read_bytes(dir / "t1" / "f_0000.exr"), read_bytes(dir / "t2" / "f_0000.exr"));
+  EXPECT_EQ(textures::read_bytes(dir / "t1" / "f_0000.exr"), textures::read_bytes(dir / "t2" / "f_0000.exr"));
   const std::vector<float> albedo =
       read_channels(dir / "t1" / "f_0000.exr", {"albedo.R", "albedo.G", "albedo.B"});
   ASSERT_EQ(albedo.size(), 3u * 72 * 72);

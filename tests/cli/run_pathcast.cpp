@@ -17,16 +17,12 @@ extern char** environ;
 
 namespace pathcast::testing {
 
-namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+std::string read_bytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
 }
-
-}  // namespace
 
 std::string scratch_dir() {
   // One directory per test process, removed when it exits.
@@ -76,10 +72,10 @@ RunResult run_pathcast(const std::vector<std::string>& args, const std::string& 
   RunResult r;
   r.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus);
   if (stdout_path.empty()) {
-    r.out = slurp(out_path);
+    r.out = read_bytes(out_path);
     std::filesystem::remove(out_path);
   }
-  r.err = slurp(err_path);
+  r.err = read_bytes(err_path);
   std::filesystem::remove(err_path);
   return r;
 }

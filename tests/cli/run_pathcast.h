@@ -34,6 +34,9 @@ pid_t spawn_pathcast(const std::vector<std::string>& args, const std::string& ou
 // "prores"), or ffprobe's message when it cannot tell.
 std::string video_codec(const std::filesystem::path& video);
 
+// The bytes of `file` ("" when it cannot be read).
+std::string read_bytes(const std::filesystem::path& file);
+
 // Lines of `text` (without their '\n').
 std::vector<std::string> lines_of(const std::string& text);
 
