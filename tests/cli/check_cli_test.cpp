@@ -3,35 +3,26 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "run_pathcast.h"
+#include "scratch_test.h"
 
 namespace fs = std::filesystem;
 using namespace pathcast::testing;
 
 namespace {
 
-class CheckCli : public ::testing::Test {
+class CheckCli : public ScratchTest {
  protected:
   void SetUp() override {
-    dir_ = fs::path(pathcast::testing::scratch_dir()) /
-           ("check_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    make_dir("check");
     scene_ = write("room.yaml", kRoom);
     inside_ = write("inside.yaml", kInside);
     leaving_ = write("leaving.yaml", kLeaving);
-  }
-
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path file = dir_ / name;
-    std::ofstream(file) << text;
-    return file.string();
   }
 
   // A room [-2, 2] × [0, 3] × [-3, 3], one object per face.
@@ -58,7 +49,6 @@ keys:
   - {t: 2, position: [4, 1.5, 0], look_at: [5, 1.5, 0]}
 )";
 
-  fs::path dir_;
   std::string scene_, inside_, leaving_;
 };
 

@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -22,6 +21,7 @@
 #include "path/camera_path.h"
 #include "plot/compose_frame.h"
 #include "run_pathcast.h"
+#include "scratch_test.h"
 
 namespace fs = std::filesystem;
 using namespace pathcast::testing;
@@ -86,16 +86,13 @@ int count(const std::string& text, const std::string& what) {
   return n;
 }
 
-class CompareCli : public ::testing::Test {
+class CompareCli : public ScratchTest {
  protected:
   void SetUp() override {
-    dir_ = fs::path(pathcast::testing::scratch_dir()) /
-           ("compare_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
-    path_file_ = dir_ / "uneven.yaml";
-    std::ofstream(path_file_) << kUnevenPath;
+    make_dir("compare");
+    path_file_ = write("uneven.yaml", kUnevenPath);
   }
-  fs::path dir_, path_file_;
+  fs::path path_file_;
 };
 
 TEST_F(CompareCli, VideoPanelsMetricsPlotsAndResume) {

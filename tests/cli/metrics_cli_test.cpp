@@ -4,40 +4,27 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "run_pathcast.h"
+#include "scratch_test.h"
 
 namespace fs = std::filesystem;
 using namespace pathcast::testing;
 
 namespace {
 
-// A scratch directory of its own for each test.
-class MetricsCli : public ::testing::Test {
+class MetricsCli : public ScratchTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(pathcast::testing::scratch_dir()) /
-           ("metrics_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
-  }
-
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path file = dir_ / name;
-    std::ofstream(file) << text;
-    return file.string();
-  }
+  void SetUp() override { make_dir("metrics"); }
 
   RunResult metrics(std::vector<std::string> args) {
     args.insert(args.begin(), "metrics");
     return run_pathcast(args);
   }
-
-  fs::path dir_;
 };
 
 // Five keys, unevenly spaced, every orientation form of docs/formats.md#orientation-forms.
