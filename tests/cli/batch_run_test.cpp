@@ -17,16 +17,11 @@ using namespace pathcast::testing;
 
 // Three jobs of 4, 2 and 4 frames on one scene (spelt two ways).
 const std::string kThreeJobs =
-    "batch: 1\n"
-    "defaults: {width: 48, height: 27, spp: 1}\n"
-    "jobs:\n"
-    "  - {name: a, scene: @SRC@/scenes/primitives.yaml, path: @SRC@/tests/data/render/short.yaml, output: "
-    "out/a/f_####.png}\n"
-    "  - {name: b, scene: @SRC@/scenes/primitives.yaml, path: @SRC@/tests/data/render/short.yaml, output: "
-    "out/b/f_####.png,\n"
-    "     integrator: normals, frames: 1-2}\n"
-    "  - {name: c, scene: @SRC@/scenes/../scenes/primitives.yaml, path: @SRC@/tests/data/render/short.yaml,\n"
-    "     output: out/c/f_####.exr, png: true, orientation: slerp, spp: 2}\n";
+    jobs_file("width: 48, height: 27, spp: 1",
+              {job_entry("a", "out/a/f_####.png"),
+               job_entry("b", "out/b/f_####.png", "integrator: normals, frames: 1-2"),
+               job_entry("c", "out/c/f_####.exr", "png: true, orientation: slerp, spp: 2",
+                         "@SRC@/scenes/../scenes/primitives.yaml")});
 
 nlohmann::json summary_of(const fs::path& dir) { return read_json(dir / "jobs.summary.json"); }
 
@@ -49,9 +44,8 @@ TEST(BatchRun, ThreeJobsOnOneSceneBuildItOnceAndTwoScenesTwice) {
   EXPECT_TRUE(fs::exists(dir / "out" / "c" / "f_0003.exr"));
 
   const fs::path two = batch_dir("two_scenes");
-  write_jobs(two, kThreeJobs +
-                      "  - {name: d, scene: @SRC@/tests/data/jobs/inputs/sphere.yaml, "
-                      "path: @SRC@/tests/data/render/short.yaml, output: out/d/f_####.png}\n");
+  write_jobs(two,
+             kThreeJobs + job_entry("d", "out/d/f_####.png", "", "@SRC@/tests/data/jobs/inputs/sphere.yaml"));
   const auto r2 = run_batch_env({"batch", (two / "jobs.yaml").string(), "--no-output", "--quiet"});
   ASSERT_EQ(r2.status, 0) << r2.err;
   EXPECT_EQ(summary_of(two)["scenes_built"], 2);
@@ -107,9 +101,7 @@ TEST(BatchRun, FramesAreThoseOfRenderAndResumeSkipsThem) {
 TEST(BatchRun, AFailingJobDoesNotStopTheOthers) {
   const fs::path dir = batch_dir("failing");
   std::ofstream(dir / "blocker") << "a file where job b wants a directory";
-  write_jobs(dir, kThreeJobs +
-                      "  - {name: bad, scene: @SRC@/scenes/primitives.yaml, "
-                      "path: @SRC@/tests/data/render/short.yaml, output: blocker/f_####.png}\n");
+  write_jobs(dir, kThreeJobs + job_entry("bad", "blocker/f_####.png"));
   const auto r = run_batch_env({"batch", (dir / "jobs.yaml").string(), "--quiet"});
   EXPECT_EQ(r.status, 73) << r.err;
   EXPECT_NE(r.err.find("pathcast: job 'bad' failed: cannot write frames into"), std::string::npos) << r.err;
@@ -126,9 +118,7 @@ TEST(BatchRun, AFailingJobDoesNotStopTheOthers) {
 
 TEST(BatchRun, AFailingVideoDoesNotStopTheOthers) {
   const fs::path dir = batch_dir("failing_video");
-  write_jobs(dir, kThreeJobs +
-                      "  - {name: v, scene: @SRC@/scenes/primitives.yaml, "
-                      "path: @SRC@/tests/data/render/short.yaml, output: out/v/f_####.png, video: v.mp4}\n");
+  write_jobs(dir, kThreeJobs + job_entry("v", "out/v/f_####.png", "video: v.mp4"));
   // No ffmpeg on this PATH: found before the job's first frame (nothing of
   // it is rendered for a video that cannot be made), the other jobs go on.
   const auto r =
@@ -171,13 +161,8 @@ TEST(BatchRun, DenoiseFollowsCommandLineThenJobThenScene) {
   // The scene says nothing (denoise: on); job a turns it off; the command
   // line's --denoise / --no-denoise wins over both (docs/quality.md).
   const std::string body =
-      "batch: 1\n"
-      "defaults: {width: 48, height: 27, spp: 2, frames: 1}\n"
-      "jobs:\n"
-      "  - {name: a, scene: @SRC@/scenes/primitives.yaml, path: @SRC@/tests/data/render/short.yaml, output: "
-      "out/a/f_####.png, denoise: false}\n"
-      "  - {name: b, scene: @SRC@/scenes/primitives.yaml, path: @SRC@/tests/data/render/short.yaml, output: "
-      "out/b/f_####.png}\n";
+      jobs_file("width: 48, height: 27, spp: 2, frames: 1",
+                {job_entry("a", "out/a/f_####.png", "denoise: false"), job_entry("b", "out/b/f_####.png")});
   auto render = [](const std::string& name, const std::vector<std::string>& extra) {
     const fs::path dir = batch_dir(name);
     std::vector<std::string> args = {

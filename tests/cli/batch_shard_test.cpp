@@ -19,16 +19,10 @@ using namespace pathcast::testing;
 
 // 10 pairs in the batch's order: a0 a1 a2 a3 b1 b2 c0 c1 c2 c3.
 const std::string kJobs =
-    "batch: 1\n"
-    "defaults: {width: 48, height: 27, spp: 1}\n"
-    "jobs:\n"
-    "  - {name: a, scene: @SRC@/scenes/primitives.yaml, path: @SRC@/tests/data/render/short.yaml,\n"
-    "     output: out/a/f_####.png, video: out/a.mp4}\n"
-    "  - {name: b, scene: @SRC@/scenes/primitives.yaml, path: @SRC@/tests/data/render/short.yaml,\n"
-    "     output: out/b/f_####.png, frames: 1-2, integrator: normals}\n"
-    "  - {name: c, scene: @SRC@/tests/data/jobs/inputs/sphere.yaml, path: "
-    "@SRC@/tests/data/render/short.yaml,\n"
-    "     output: out/c/f_####.exr}\n";
+    jobs_file("width: 48, height: 27, spp: 1",
+              {job_entry("a", "out/a/f_####.png", "video: out/a.mp4"),
+               job_entry("b", "out/b/f_####.png", "frames: 1-2, integrator: normals"),
+               job_entry("c", "out/c/f_####.exr", "", "@SRC@/tests/data/jobs/inputs/sphere.yaml")});
 
 const std::vector<std::string> kPairs = {
     "out/a/f_0000.png", "out/a/f_0001.png", "out/a/f_0002.png", "out/a/f_0003.png", "out/b/f_0001.png",

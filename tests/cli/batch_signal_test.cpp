@@ -19,13 +19,10 @@ using namespace pathcast::testing;
 
 // Two jobs of 60 frames, on two scenes.
 const std::string kJobs =
-    "batch: 1\n"
-    "defaults: {width: 48, height: 27, spp: 1, frames: 0-59}\n"
-    "jobs:\n"
-    "  - {name: orbit, scene: @SRC@/scenes/primitives.yaml, path: @SRC@/paths/orbit.yaml, output: "
-    "out/o/f_####.png}\n"
-    "  - {name: sphere, scene: @SRC@/tests/data/jobs/inputs/sphere.yaml, path: @SRC@/paths/orbit.yaml,\n"
-    "     output: out/s/f_####.png}\n";
+    jobs_file("width: 48, height: 27, spp: 1, frames: 0-59",
+              {job_entry("orbit", "out/o/f_####.png", "", kJobScene, "@SRC@/paths/orbit.yaml"),
+               job_entry("sphere", "out/s/f_####.png", "", "@SRC@/tests/data/jobs/inputs/sphere.yaml",
+                         "@SRC@/paths/orbit.yaml")});
 constexpr int kFrames = 120;
 
 const std::map<std::string, std::string>& reference() {

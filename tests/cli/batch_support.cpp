@@ -57,6 +57,18 @@ fs::path batch_dir(const std::string& name) {
   return dir;
 }
 
+std::string job_entry(const std::string& name, const std::string& output, const std::string& more,
+                      const std::string& scene, const std::string& path) {
+  return "  - {name: " + name + ", scene: " + scene + ", path: " + path + ", output: " + output +
+         (more.empty() ? "" : ", " + more) + "}\n";
+}
+
+std::string jobs_file(const std::string& defaults, const std::vector<std::string>& jobs) {
+  std::string text = "batch: 1\ndefaults: {" + defaults + "}\njobs:\n";
+  for (const std::string& job : jobs) text += job;
+  return text;
+}
+
 fs::path write_jobs(const fs::path& dir, const std::string& body) {
   std::string text = body;
   const std::string src = PATHCAST_SOURCE_DIR;

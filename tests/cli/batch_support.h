@@ -18,6 +18,19 @@ namespace pathcast::testing {
 // A fresh directory under the scratch directory.
 std::filesystem::path batch_dir(const std::string& name);
 
+// The scene and the path most batch tests render ("@SRC@" as in write_jobs).
+inline constexpr const char* kJobScene = "@SRC@/scenes/primitives.yaml";
+inline constexpr const char* kJobPath = "@SRC@/tests/data/render/short.yaml";
+
+// One entry of a jobs file's list: the job's name, scene, path and output,
+// then `more` keys of its map (e.g. "integrator: normals, frames: 1-2").
+std::string job_entry(const std::string& name, const std::string& output, const std::string& more = "",
+                      const std::string& scene = kJobScene, const std::string& path = kJobPath);
+
+// A jobs file: `batch: 1`, the defaults (the keys of a YAML flow map) and
+// the entries of job_entry.
+std::string jobs_file(const std::string& defaults, const std::vector<std::string>& jobs);
+
 // Writes `dir`/jobs.yaml with every "@SRC@" in `body` replaced by the source
 // directory; returns its path.
 std::filesystem::path write_jobs(const std::filesystem::path& dir, const std::string& body);

@@ -14,12 +14,8 @@ namespace {
 namespace fs = std::filesystem;
 using namespace pathcast::testing;
 
-const std::string kVideoJob =
-    "batch: 1\n"
-    "defaults: {width: 32, height: 18, spp: 1, video-codec: vp9, crf: 40}\n"
-    "jobs:\n"
-    "  - {name: a, scene: @SRC@/scenes/primitives.yaml, path: @SRC@/tests/data/render/short.yaml, output: "
-    "out/f_####.png, video: out/a.webm}\n";
+const std::string kVideoJob = jobs_file("width: 32, height: 18, spp: 1, video-codec: vp9, crf: 40",
+                                        {job_entry("a", "out/f_####.png", "video: out/a.webm")});
 
 TEST(BatchVideo, TheJobsCodecIsUsed) {
   const fs::path dir = batch_dir("video_codec");
