@@ -61,6 +61,26 @@ std::pair<double, double> error_to_truth(const CameraPath& curve, const PathSpec
   return {std::sqrt(p / n), std::sqrt(a / n)};
 }
 
+SmoothingOptions bounds(double max_deviation, double max_angle_deg) {
+  SmoothingOptions options;
+  options.max_deviation = max_deviation;
+  options.max_angle = max_angle_deg * kPi / 180.0;
+  return options;
+}
+
+// The result says it met the bounds, and its curve is within them at every
+// input key's time, measured again.
+::testing::AssertionResult keeps_bounds(const SmoothingResult& result, const PathSpec& input,
+                                        const SmoothingOptions& options) {
+  if (!result.met) return ::testing::AssertionFailure() << "the bounds were not met";
+  const Deviation d = deviation_from_keys(CameraPath(result.spec), input);
+  if (d.position > options.max_deviation || d.angle > options.max_angle)
+    return ::testing::AssertionFailure()
+           << "deviation " << d.position << " units, " << d.angle << " rad; bounds " << options.max_deviation
+           << ", " << options.max_angle;
+  return ::testing::AssertionSuccess();
+}
+
 class SmoothTrack : public ::testing::TestWithParam<int> {};
 
 // Bounds a little above the noise (±2 cm and ±0.4° per axis): the fit must
@@ -70,17 +90,13 @@ class SmoothTrack : public ::testing::TestWithParam<int> {};
 TEST_P(SmoothTrack, StaysWithinBoundsCutsJerkAndApproachesTheTrueCurve) {
   const int keys = GetParam();
   const PathSpec input = noisy_track(keys, 7u + static_cast<unsigned>(keys), 0.02, 0.4 * kPi / 180.0);
-  SmoothingOptions options;
-  options.max_deviation = 0.05;
-  options.max_angle = 1.0 * kPi / 180.0;
+  const SmoothingOptions options = bounds(0.05, 1.0);
   const SmoothingResult result = smooth_path(input, options);
-  ASSERT_TRUE(result.met);
+  ASSERT_TRUE(keeps_bounds(result, input, options));
+  EXPECT_LE(result.spec.keys.size(), input.keys.size());
 
   const CameraPath before(input), after(result.spec);
   const Deviation d = deviation_from_keys(after, input);
-  EXPECT_LE(d.position, options.max_deviation);
-  EXPECT_LE(d.angle, options.max_angle);
-  EXPECT_LE(result.spec.keys.size(), input.keys.size());
 
   const double jerk_before = position_metrics(before).rms_jerk, jerk_after = position_metrics(after).rms_jerk;
   const double ajerk_before = orientation_metrics(before).rms_angular_jerk;
@@ -107,30 +123,21 @@ INSTANTIATE_TEST_SUITE_P(Keys, SmoothTrack, ::testing::Values(300, 1000, 3000));
 
 TEST(Smoothing, DefaultBoundsHoldAndCutJerk) {
   const PathSpec input = noisy_track(1000, 21u, 0.02, 0.4 * kPi / 180.0);
-  SmoothingOptions options;
-  options.max_deviation = default_max_deviation(input);
-  options.max_angle = 1.0 * kPi / 180.0;
+  const SmoothingOptions options = bounds(default_max_deviation(input), 1.0);
   const SmoothingResult result = smooth_path(input, options);
-  ASSERT_TRUE(result.met);
+  ASSERT_TRUE(keeps_bounds(result, input, options));
   const CameraPath before(input), after(result.spec);
-  const Deviation d = deviation_from_keys(after, input);
-  EXPECT_LE(d.position, options.max_deviation);
-  EXPECT_LE(d.angle, options.max_angle);
   EXPECT_GE(position_metrics(before).rms_jerk / position_metrics(after).rms_jerk, 10.0);
   EXPECT_GE(orientation_metrics(before).rms_angular_jerk / orientation_metrics(after).rms_angular_jerk, 10.0);
 }
 
 TEST(Smoothing, TightBoundsKeepTheInputKeysAndStillMeetThem) {
   const PathSpec input = noisy_track(300, 11u, 0.02, 0.4 * kPi / 180.0);
-  SmoothingOptions options;
-  options.max_deviation = 0.005;  // below the noise: only the input's own keys, moved, can meet it
-  options.max_angle = 0.1 * kPi / 180.0;
+  // 5 mm, below the noise: only the input's own keys, moved, can meet it.
+  const SmoothingOptions options = bounds(0.005, 0.1);
   const SmoothingResult result = smooth_path(input, options);
-  ASSERT_TRUE(result.met);
+  ASSERT_TRUE(keeps_bounds(result, input, options));
   EXPECT_EQ(result.spec.keys.size(), input.keys.size());
-  const Deviation d = deviation_from_keys(CameraPath(result.spec), input);
-  EXPECT_LE(d.position, options.max_deviation);
-  EXPECT_LE(d.angle, options.max_angle);
 }
 
 TEST(Smoothing, ATripodPanKeepsItsPositionExactly) {
