@@ -87,33 +87,33 @@ TEST(MeshImport, ObjWithMaterialAndAQuad) {
   EXPECT_NEAR(total_area(m), 2.0 + 2.5, 1e-6);
 }
 
-TEST(MeshImport, AsciiPly) {
-  const std::string path =
-      write_file("tiny.ply",
-                 "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
-                 "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
-                 "end_header\n0 0 0\n3 0 0\n3 3 0\n0 3 0\n4 0 1 2 3\n");
-  const ImportedMesh m = import_mesh(path);
-  EXPECT_EQ(triangles(m), 2u);
-  EXPECT_NEAR(total_area(m), 9.0, 1e-6);
-}
+// A small mesh in each text format, and what its import holds.
+struct TextMesh {
+  const char* file;
+  const char* text;
+  std::size_t triangles;
+  double area;
+};
+const TextMesh kTextMeshes[] = {
+    {"tiny.ply",
+     "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+     "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+     "end_header\n0 0 0\n3 0 0\n3 3 0\n0 3 0\n4 0 1 2 3\n",
+     2, 9.0},
+    {"tiny.stl",
+     "solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 4 0 0\n"
+     "  vertex 0 4 0\n endloop\nendfacet\nendsolid t\n",
+     1, 8.0},
+    {"tiny.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 2 3\n", 2, 1.0},
+};
 
-TEST(MeshImport, AsciiStl) {
-  const std::string path =
-      write_file("tiny.stl",
-                 "solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 4 0 0\n"
-                 "  vertex 0 4 0\n endloop\nendfacet\nendsolid t\n");
-  const ImportedMesh m = import_mesh(path);
-  EXPECT_EQ(triangles(m), 1u);
-  EXPECT_NEAR(total_area(m), 8.0, 1e-6);
-}
-
-TEST(MeshImport, Off) {
-  const std::string path =
-      write_file("tiny.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 2 3\n");
-  const ImportedMesh m = import_mesh(path);
-  EXPECT_EQ(triangles(m), 2u);
-  EXPECT_NEAR(total_area(m), 1.0, 1e-6);
+TEST(MeshImport, AsciiPlyStlAndOff) {
+  for (const TextMesh& c : kTextMeshes) {
+    SCOPED_TRACE(c.file);
+    const ImportedMesh m = import_mesh(write_file(c.file, c.text));
+    EXPECT_EQ(triangles(m), c.triangles);
+    EXPECT_NEAR(total_area(m), c.area, 1e-6);
+  }
 }
 
 // A glTF 2.0 document with one triangle, a base colour and a node that
