@@ -24,6 +24,17 @@ std::string tiny_obj() {
   return (dir / "part.obj").string();
 }
 
+// The Error building `d` throws; a test failure when it builds.
+Error build_error(const SceneDescription& d) {
+  try {
+    build_geometry(d);
+  } catch (const Error& e) {
+    return e;
+  }
+  ADD_FAILURE() << "the scene built";
+  return Error(ExitCode::Internal, "no error");
+}
+
 TEST(BuildGeometry, EveryShapeWithItsTransformAndColour) {
   SceneDescription d;
   d.objects.push_back(object(BoxShape{{0, 0, 0}, {1, 1, 1}}));
@@ -69,15 +80,11 @@ TEST(BuildGeometry, ErrorsCarryTheObjectsPlaceAndTheInnerMessage) {
   SceneDescription d;
   d.objects.push_back(object(MeshFile{"/nonexistent/dir/bunny.obj"}));
   d.objects.back().where = {"scene.yaml", 7, 5};
-  try {
-    build_geometry(d);
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ExitCode::NoInput);
-    EXPECT_EQ(e.where().file, "scene.yaml");
-    EXPECT_EQ(e.where().line, 7);
-    EXPECT_EQ(e.formatted(), "scene.yaml:7:5: /nonexistent/dir/bunny.obj: cannot open mesh file");
-  }
+  const Error e = build_error(d);
+  EXPECT_EQ(e.code(), ExitCode::NoInput);
+  EXPECT_EQ(e.where().file, "scene.yaml");
+  EXPECT_EQ(e.where().line, 7);
+  EXPECT_EQ(e.formatted(), "scene.yaml:7:5: /nonexistent/dir/bunny.obj: cannot open mesh file");
 }
 
 TEST(BuildGeometry, SpheresTakeOnlyUniformScales) {
@@ -85,13 +92,9 @@ TEST(BuildGeometry, SpheresTakeOnlyUniformScales) {
   d.objects.push_back(object(SphereShape{{0, 0, 0}, 1.0}));
   d.objects.back().transform.scale = {1, 2, 1};
   d.objects.back().where = {"s.yaml", 3, 1};
-  try {
-    build_geometry(d);
-    FAIL();
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ExitCode::DataError);
-    EXPECT_NE(e.message().find("uniform scale"), std::string::npos);
-  }
+  const Error e = build_error(d);
+  EXPECT_EQ(e.code(), ExitCode::DataError);
+  EXPECT_NE(e.message().find("uniform scale"), std::string::npos);
 }
 
 TEST(BuildGeometry, AZeroScaleDropsTheFlattenedTrianglesAndCountsThem) {
