@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <vector>
 
 #include "render_helpers.h"
@@ -30,6 +31,19 @@ std::vector<path::Pose> shutter(double turn, int parts = 256) {
   std::vector<path::Pose> poses;
   for (int b = 0; b < parts; ++b) poses.push_back(turned(((b + 0.5) / parts - 0.5) * turn));
   return poses;
+}
+
+// A path with a key at each whole second through `positions`, at `fps`.
+path::PathSpec key_per_second(double fps, std::initializer_list<glm::dvec3> positions) {
+  path::PathSpec s;
+  s.fps = fps;
+  for (const glm::dvec3& p : positions) {
+    path::Keyframe key;
+    key.t = static_cast<double>(s.keys.size());
+    key.position = p;
+    s.keys.push_back(key);
+  }
+  return s;
 }
 
 float coverage(const Film& f, int x, int y) { return f.rgba[4 * f.index(x, y) + 3]; }
@@ -97,13 +111,7 @@ TEST(MotionBlur, TurningCameraSmearsSidewaysByTheAngleTurned) {
 // interval centred on t_k, cut into equal parts, one pose at each part's centre; a
 // loop's times wrap around the seam, an open path's are clamped.
 TEST(MotionBlur, ShutterPosesWrapOnALoopAndClampOnAnOpenPath) {
-  path::PathSpec s;
-  s.fps = 10.0;
-  s.keys.resize(3);
-  s.keys[1].t = 1.0;
-  s.keys[1].position = {2, 0, 0};
-  s.keys[2].t = 2.0;
-  s.keys[2].position = {2, 0, 2};
+  path::PathSpec s = key_per_second(10.0, {{0, 0, 0}, {2, 0, 0}, {2, 0, 2}});
   s.loop = true;
   s.duration = 3.0;
   s.position = path::PositionMethod::Linear;
@@ -135,11 +143,7 @@ TEST(MotionBlur, ShutterPosesWrapOnALoopAndClampOnAnOpenPath) {
 // render::frame_camera takes a frame's pose and its shutter's poses from the path: the
 // pose at t_k, and exactly CameraPath::shutter_poses (empty when closed).
 TEST(MotionBlur, FrameCameraTakesTheShutterFromThePath) {
-  path::PathSpec s;
-  s.fps = 8.0;
-  s.keys.resize(2);
-  s.keys[1].t = 1.0;
-  s.keys[1].position = {1, 0, 0};
+  path::PathSpec s = key_per_second(8.0, {{0, 0, 0}, {1, 0, 0}});
   s.keys[1].orientation = turned(0.5).orientation;
   const path::CameraPath camera(s);
   const FrameCamera blurred = frame_camera(camera, 3, 0.5);
