@@ -38,6 +38,7 @@ SpeedDerivatives speed_derivatives(const Channel& c) {
 
 struct ChannelStats {
   std::vector<double> jumps;  // |x(t⁺) − x(t⁻)| per interior key
+  double max_jump = 0.0;      // the largest of them
   double max_jump_d1 = 0.0;   // max |x'(t⁺) − x'(t⁻)|
   double rms_d1 = 0.0, rms_d2 = 0.0;
   double integral_speed = 0.0;  // ∫|x| dt
@@ -82,6 +83,7 @@ ChannelStats channel_stats(const CameraPath& path, Select select, const MetricsO
     out.jumps.push_back(glm::length(r.x - l.x));
     out.max_jump_d1 = std::max(out.max_jump_d1, glm::length(r.d1 - l.d1));
   }
+  if (!out.jumps.empty()) out.max_jump = *std::max_element(out.jumps.begin(), out.jumps.end());
 
   const GaussLegendre rule(options.quadrature.gauss_points);
   double sum_d1 = 0.0, sum_d2 = 0.0, sum_s2 = 0.0;
@@ -131,8 +133,39 @@ ChannelStats channel_stats(const CameraPath& path, Select select, const MetricsO
   return out;
 }
 
-double max_of(const std::vector<double>& v) {
-  return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+// What each statistic of a channel is called in the orientation (angular)
+// and the position (linear) metrics of metrics.h; null where one of them does
+// not report it (no RMS acceleration of the position; the total rotation is
+// in degrees, set apart).
+struct StatField {
+  double ChannelStats::*stat;
+  double OrientationMetrics::*angular;
+  double PositionMetrics::*linear;
+};
+constexpr StatField kStatFields[] = {
+    {&ChannelStats::max_jump, &OrientationMetrics::max_omega_jump, &PositionMetrics::max_velocity_jump},
+    {&ChannelStats::max_jump_d1, &OrientationMetrics::max_alpha_jump, &PositionMetrics::max_accel_jump},
+    {&ChannelStats::rms_d1, &OrientationMetrics::rms_angular_accel, nullptr},
+    {&ChannelStats::rms_d2, &OrientationMetrics::rms_angular_jerk, &PositionMetrics::rms_jerk},
+    {&ChannelStats::ldlj, &OrientationMetrics::ldlj_angular, &PositionMetrics::ldlj_linear},
+    {&ChannelStats::sparc, &OrientationMetrics::sparc_angular, &PositionMetrics::sparc_linear},
+    {&ChannelStats::integral_speed, nullptr, &PositionMetrics::length},
+    {&ChannelStats::peak, &OrientationMetrics::peak_angular_speed, &PositionMetrics::peak_speed},
+    {&ChannelStats::peak_d1, &OrientationMetrics::peak_angular_accel, &PositionMetrics::peak_accel},
+    {&ChannelStats::ldlj_sampled, &OrientationMetrics::ldlj_angular_sampled,
+     &PositionMetrics::ldlj_linear_sampled},
+    {&ChannelStats::sparc_sampled, &OrientationMetrics::sparc_angular_sampled,
+     &PositionMetrics::sparc_linear_sampled},
+};
+
+// The metrics M of a channel's statistics: the table's column for M
+// (&StatField::angular or &StatField::linear).
+template <class M>
+M copy_stats(const ChannelStats& s, double M::*StatField::*column) {
+  M m;
+  for (const StatField& f : kStatFields)
+    if (f.*column) m.*(f.*column) = s.*f.stat;
+  return m;
 }
 
 }  // namespace
@@ -146,38 +179,18 @@ std::vector<double> interior_key_times(const CameraPath& path) {
 
 OrientationMetrics orientation_metrics(const CameraPath& path, const MetricsOptions& options) {
   const ChannelStats s = channel_stats(path, angular, options);
-  OrientationMetrics m;
+  OrientationMetrics m = copy_stats(s, &StatField::angular);
   m.method = path.orientation_method();
-  m.max_omega_jump = max_of(s.jumps);
-  m.max_alpha_jump = s.max_jump_d1;
-  m.rms_angular_accel = s.rms_d1;
-  m.rms_angular_jerk = s.rms_d2;
-  m.ldlj_angular = s.ldlj;
-  m.sparc_angular = s.sparc;
-  m.total_rotation_deg = s.integral_speed * 180.0 / std::numbers::pi;
-  m.peak_angular_speed = s.peak;
   m.omega_jumps = s.jumps;
-  m.peak_angular_accel = s.peak_d1;
-  m.ldlj_angular_sampled = s.ldlj_sampled;
-  m.sparc_angular_sampled = s.sparc_sampled;
+  m.total_rotation_deg = s.integral_speed * 180.0 / std::numbers::pi;
   return m;
 }
 
 PositionMetrics position_metrics(const CameraPath& path, const MetricsOptions& options) {
   const ChannelStats s = channel_stats(path, linear, options);
-  PositionMetrics m;
+  PositionMetrics m = copy_stats(s, &StatField::linear);
   m.method = path.position_method();
-  m.max_velocity_jump = max_of(s.jumps);
-  m.max_accel_jump = s.max_jump_d1;
-  m.rms_jerk = s.rms_d2;
-  m.ldlj_linear = s.ldlj;
-  m.sparc_linear = s.sparc;
-  m.length = s.integral_speed;
-  m.peak_speed = s.peak;
   m.velocity_jumps = s.jumps;
-  m.peak_accel = s.peak_d1;
-  m.ldlj_linear_sampled = s.ldlj_sampled;
-  m.sparc_linear_sampled = s.sparc_sampled;
   return m;
 }
 
