@@ -32,10 +32,7 @@ const std::vector<std::string> kPairs = {
 // frames only, to compare with the shards' union).
 const std::map<std::string, std::string>& unsharded() {
   static const std::map<std::string, std::string> files = [] {
-    const fs::path dir = batch_dir("unsharded");
-    write_jobs(dir, kJobs);
-    const auto r = run_batch_env({"batch", (dir / "jobs.yaml").string(), "--quiet"});
-    EXPECT_EQ(r.status, 0) << r.err;
+    const fs::path dir = run_jobs("unsharded", kJobs);
     EXPECT_TRUE(fs::exists(dir / "out" / "a.mp4")) << "an unsharded run encodes the video";
     fs::remove(dir / "out" / "a.mp4");
     return final_files(dir);
@@ -59,17 +56,21 @@ std::set<std::string> expected_shard(int index, int count) {
 }
 
 // Runs `count` shards into one fresh directory, each from the environment
-// `env(i)` and `args`, checking that each adds exactly its pairs.
-void run_shards(const std::string& name, int count, const std::function<EnvOverrides(int)>& env,
-                const std::function<std::vector<std::string>(int)>& args, const std::string& source) {
+// `env(i)` and the extra arguments `args(i)` (none when not given), checking
+// that each adds exactly its pairs and says it was sharded by `source`.
+void run_shards(const std::string& name, int count, const std::string& source,
+                const std::function<EnvOverrides(int)>& env,
+                const std::function<std::vector<std::string>(int)>& args = nullptr) {
   const fs::path dir = batch_dir(name);
   write_jobs(dir, kJobs);
   std::set<std::string> before;
   for (int i = 0; i < count; ++i) {
     SCOPED_TRACE(name + " shard " + std::to_string(i));
     std::vector<std::string> a = {"batch", (dir / "jobs.yaml").string(), "--quiet"};
-    const auto extra = args(i);
-    a.insert(a.end(), extra.begin(), extra.end());
+    if (args) {
+      const auto extra = args(i);
+      a.insert(a.end(), extra.begin(), extra.end());
+    }
     const auto r = run_batch_env(a, env(i));
     ASSERT_EQ(r.status, 0) << r.err;
     const std::set<std::string> after = names(final_files(dir));
@@ -95,38 +96,28 @@ void run_shards(const std::string& name, int count, const std::function<EnvOverr
 
 TEST(BatchShards, ShardFlagPartitionsAllPairsOfTheBatch) {
   run_shards(
-      "flag", 3, [](int) { return EnvOverrides{}; },
+      "flag", 3, "--shard", [](int) { return EnvOverrides{}; },
       [](int i) {
         return std::vector<std::string>{"--shard", std::to_string(i) + "/3"};
-      },
-      "--shard");
+      });
 }
 
 TEST(BatchShards, SlurmArrayVariables) {
-  run_shards(
-      "slurm_count", 3,
-      [](int i) {
-        return EnvOverrides{{"SLURM_ARRAY_TASK_ID", std::to_string(i)}, {"SLURM_ARRAY_TASK_COUNT", "3"}};
-      },
-      [](int) { return std::vector<std::string>{}; }, "slurm");
+  run_shards("slurm_count", 3, "slurm", [](int i) {
+    return EnvOverrides{{"SLURM_ARRAY_TASK_ID", std::to_string(i)}, {"SLURM_ARRAY_TASK_COUNT", "3"}};
+  });
   // An array 5-8: I = ID - MIN, N = MAX - MIN + 1.
-  run_shards(
-      "slurm_min_max", 4,
-      [](int i) {
-        return EnvOverrides{{"SLURM_ARRAY_TASK_ID", std::to_string(5 + i)},
-                            {"SLURM_ARRAY_TASK_MIN", "5"},
-                            {"SLURM_ARRAY_TASK_MAX", "8"}};
-      },
-      [](int) { return std::vector<std::string>{}; }, "slurm");
+  run_shards("slurm_min_max", 4, "slurm", [](int i) {
+    return EnvOverrides{{"SLURM_ARRAY_TASK_ID", std::to_string(5 + i)},
+                        {"SLURM_ARRAY_TASK_MIN", "5"},
+                        {"SLURM_ARRAY_TASK_MAX", "8"}};
+  });
 }
 
 TEST(BatchShards, KubernetesIndexedJobVariables) {
-  run_shards(
-      "kubernetes", 2,
-      [](int i) {
-        return EnvOverrides{{"JOB_COMPLETION_INDEX", std::to_string(i)}, {"PATHCAST_SHARDS", "2"}};
-      },
-      [](int) { return std::vector<std::string>{}; }, "kubernetes");
+  run_shards("kubernetes", 2, "kubernetes", [](int i) {
+    return EnvOverrides{{"JOB_COMPLETION_INDEX", std::to_string(i)}, {"PATHCAST_SHARDS", "2"}};
+  });
 }
 
 TEST(BatchShards, TheFlagWinsOverTheEnvironmentAndBadVariablesAreUsageErrors) {

@@ -26,13 +26,7 @@ const std::string kJobs =
 constexpr int kFrames = 120;
 
 const std::map<std::string, std::string>& reference() {
-  static const std::map<std::string, std::string> files = [] {
-    const fs::path dir = batch_dir("kill_reference");
-    write_jobs(dir, kJobs);
-    const auto r = run_batch_env({"batch", (dir / "jobs.yaml").string(), "--quiet"});
-    EXPECT_EQ(r.status, 0) << r.err;
-    return final_files(dir);
-  }();
+  static const std::map<std::string, std::string> files = final_files(run_jobs("kill_reference", kJobs));
   return files;
 }
 

@@ -1,6 +1,7 @@
 #include "batch_support.h"
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -76,6 +77,13 @@ fs::path write_jobs(const fs::path& dir, const std::string& body) {
   const fs::path file = dir / "jobs.yaml";
   std::ofstream(file, std::ios::binary) << text;
   return file;
+}
+
+fs::path run_jobs(const std::string& name, const std::string& jobs) {
+  const fs::path dir = batch_dir(name);
+  const auto r = run_batch_env({"batch", write_jobs(dir, jobs).string(), "--quiet"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  return dir;
 }
 
 RunResult run_batch_env(const std::vector<std::string>& args, const EnvOverrides& env) {

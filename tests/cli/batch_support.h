@@ -37,6 +37,10 @@ std::filesystem::path write_jobs(const std::filesystem::path& dir, const std::st
 
 using EnvOverrides = std::map<std::string, std::string>;
 
+// Writes `jobs` into a fresh batch_dir(name) and runs `batch jobs.yaml
+// --quiet` there, expecting exit 0; returns the directory.
+std::filesystem::path run_jobs(const std::string& name, const std::string& jobs);
+
 // Runs pathcast like run_pathcast, but with the scheduler variables
 // (SLURM_ARRAY_*, JOB_COMPLETION_INDEX, PATHCAST_SHARDS) removed from the
 // environment and then `env` set.
