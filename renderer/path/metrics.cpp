@@ -159,12 +159,13 @@ constexpr StatField kStatFields[] = {
 };
 
 // The metrics M of a channel's statistics: the table's column for M
-// (&StatField::angular or &StatField::linear).
+// (&StatField::angular or &StatField::linear), and the jumps at the keys.
 template <class M>
-M copy_stats(const ChannelStats& s, double M::*StatField::*column) {
+M copy_stats(const ChannelStats& s, double M::*StatField::*column, std::vector<double> M::*jumps) {
   M m;
   for (const StatField& f : kStatFields)
     if (f.*column) m.*(f.*column) = s.*f.stat;
+  m.*jumps = s.jumps;
   return m;
 }
 
@@ -179,18 +180,16 @@ std::vector<double> interior_key_times(const CameraPath& path) {
 
 OrientationMetrics orientation_metrics(const CameraPath& path, const MetricsOptions& options) {
   const ChannelStats s = channel_stats(path, angular, options);
-  OrientationMetrics m = copy_stats(s, &StatField::angular);
+  OrientationMetrics m = copy_stats(s, &StatField::angular, &OrientationMetrics::omega_jumps);
   m.method = path.orientation_method();
-  m.omega_jumps = s.jumps;
   m.total_rotation_deg = s.integral_speed * 180.0 / std::numbers::pi;
   return m;
 }
 
 PositionMetrics position_metrics(const CameraPath& path, const MetricsOptions& options) {
   const ChannelStats s = channel_stats(path, linear, options);
-  PositionMetrics m = copy_stats(s, &StatField::linear);
+  PositionMetrics m = copy_stats(s, &StatField::linear, &PositionMetrics::velocity_jumps);
   m.method = path.position_method();
-  m.velocity_jumps = s.jumps;
   return m;
 }
 
