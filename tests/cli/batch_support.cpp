@@ -1,13 +1,13 @@
 #include "batch_support.h"
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 extern char** environ;
@@ -17,13 +17,6 @@ namespace pathcast::testing {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 bool is_scheduler_variable(const std::string& entry) {
   for (const char* name : {"SLURM_ARRAY_", "JOB_COMPLETION_INDEX=", "PATHCAST_SHARDS="})
@@ -65,6 +58,18 @@ fs::path batch_dir(const std::string& name) {
   return dir;
 }
 
+std::string job_entry(const std::string& name, const std::string& output, const std::string& more,
+                      const std::string& scene, const std::string& path) {
+  return "  - {name: " + name + ", scene: " + scene + ", path: " + path + ", output: " + output +
+         (more.empty() ? "" : ", " + more) + "}\n";
+}
+
+std::string jobs_file(const std::string& defaults, const std::vector<std::string>& jobs) {
+  std::string text = "batch: 1\ndefaults: {" + defaults + "}\njobs:\n";
+  for (const std::string& job : jobs) text += job;
+  return text;
+}
+
 fs::path write_jobs(const fs::path& dir, const std::string& body) {
   std::string text = body;
   const std::string src = PATHCAST_SOURCE_DIR;
@@ -74,14 +79,21 @@ fs::path write_jobs(const fs::path& dir, const std::string& body) {
   return file;
 }
 
+fs::path run_jobs(const std::string& name, const std::string& jobs) {
+  const fs::path dir = batch_dir(name);
+  const auto r = run_batch_env({"batch", write_jobs(dir, jobs).string(), "--quiet"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  return dir;
+}
+
 RunResult run_batch_env(const std::vector<std::string>& args, const EnvOverrides& env) {
   static int counter = 0;
   const std::string base = scratch_dir() + "/batch_run" + std::to_string(counter++);
   const pid_t pid = spawn(args, base + ".out", base + ".err", env);
   RunResult r;
   r.status = wait_exit_status(pid);
-  r.out = slurp(base + ".out");
-  r.err = slurp(base + ".err");
+  r.out = read_bytes(base + ".out");
+  r.err = read_bytes(base + ".err");
   fs::remove(base + ".out");
   fs::remove(base + ".err");
   return r;
@@ -104,7 +116,7 @@ std::map<std::string, std::string> final_files(const fs::path& dir) {
     if (!e.is_regular_file()) continue;
     const std::string name = e.path().filename().string();
     if (is_temporary(name) || name.find(".summary") != std::string::npos || name == "jobs.yaml") continue;
-    out[fs::relative(e.path(), dir).string()] = slurp(e.path());
+    out[fs::relative(e.path(), dir).string()] = read_bytes(e.path());
   }
   return out;
 }
@@ -126,7 +138,7 @@ std::vector<std::string> temporaries(const fs::path& dir) {
 
 nlohmann::json read_json(const fs::path& file) {
   try {
-    return nlohmann::json::parse(slurp(file));
+    return nlohmann::json::parse(read_bytes(file));
   } catch (const std::exception& e) {
     throw std::runtime_error("cannot read JSON " + file.string() + ": " + e.what());
   }
