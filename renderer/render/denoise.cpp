@@ -71,9 +71,9 @@ void accumulate_taps(const Planes& pl, std::size_t row, std::ptrdiff_t offset, i
   const float* __restrict sb = pl.p[kSignal + 3 * in + 2] + row;
   for (int x = lo; x < hi; ++x) {
     const std::ptrdiff_t q = x + offset;
-    // Normal: max(0, n·n')^32 (an invalid tap has n = 0).
+    // Normal: max(0, n·n')^4 (an invalid tap has n = 0).
     float c = std::max(nx[x] * nx[q] + ny[x] * ny[q] + nz[x] * nz[q], 0.0f);
-    c *= c, c *= c, c *= c, c *= c, c *= c;
+    c *= c, c *= c;
     // Plane: |n·(P_q − P_p)| = |z_q·(n·D_q) − z_p·(n·D_p)| in footprints × step.
     const float fx_q = static_cast<float>(x) * fx_step + fx_first;
     const float distance = std::abs(z[q] * (pa[x] * fx_q + pb[x] * fy_q + pc[x]) - pd[x]);

@@ -20,8 +20,10 @@ namespace pathcast::render {
 // denoiser (docs/quality.md#denoiser), filled only when it runs. The sun
 // term is not in it: its shadow edges are sharp and must not be filtered.
 struct LightingTerms {
-  std::vector<float> sky;         // 3 per pixel: mean over samples of albedo × sky light (ao: visibility)
-  std::vector<float> sky_albedo;  // 3 per pixel: mean over samples of that albedo (ao: coverage)
+  // Both over the samples that hit the pixel centre's surface (the others
+  // are left out: render/kernel/edge_rays.h), summed and divided by spp.
+  std::vector<float> sky;         // 3 per pixel: albedo × sky light (ao: visibility)
+  std::vector<float> sky_albedo;  // 3 per pixel: albedo × unoccluded sky irradiance (ao: coverage)
   std::vector<float> work;        // the denoiser's guide and work planes (render/denoise.cpp)
 };
 

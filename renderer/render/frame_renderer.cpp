@@ -136,6 +136,12 @@ void render_frame(const EmbreeScene& scene, const FrameCamera& frame, const scen
                  &film,
                  nullptr,
                  0};
+  // What the denoiser asks of the kernel (render/denoise.h): its passes = 0
+  // (the bench's raw films) still keeps the terms as a filtered frame would.
+  if (c.keep_terms) {
+    c.edge_ao = options.denoise.edge_ao;
+    c.irradiance_weight = options.denoise.irradiance && settings.integrator == scene::Integrator::Shaded;
+  }
   if (c.keep_terms) {
     const std::size_t n = 3 * film.pixel_count();
     if (film.terms.sky.size() != n) film.terms.sky.assign(n, 0.0f);

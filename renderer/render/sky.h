@@ -10,10 +10,21 @@
 
 namespace pathcast::render {
 
+// Entries of the sky-irradiance table: one per 2/kIrradianceBins of n_y.
+constexpr int kIrradianceBins = 256;
+
+struct Lighting;
+// Fills Lighting::irradiance from the sky colours (render/sky.cpp).
+void fill_sky_irradiance(Lighting& l);
+
 struct Lighting {
   glm::vec3 zenith{0.0f}, horizon{0.0f}, ground{0.0f};
   glm::vec3 to_sun{0.0f, 1.0f, 0.0f};  // unit, towards the sun (= −direction of travel)
   glm::vec3 sun_radiance{0.0f};        // colour × intensity
+  // The unoccluded sky's irradiance over π, (1/π)∫ L_sky(ω) max(0, n·ω) dω,
+  // for n_y = −1 + 2i/kIrradianceBins: what the sky term of an open surface
+  // is (the gradient depends on ω_y alone, so it depends on n_y alone).
+  float irradiance[3][kIrradianceBins + 1] = {};
 
   static Lighting from(const scene::Sky& sky, const scene::Sun& sun) {
     Lighting l;
@@ -23,6 +34,7 @@ struct Lighting {
     const double length = glm::length(sun.direction);
     l.to_sun = length > 0.0 ? glm::vec3(-sun.direction / length) : glm::vec3(0.0f, 1.0f, 0.0f);
     l.sun_radiance = glm::vec3(sun.color * sun.intensity);
+    fill_sky_irradiance(l);
     return l;
   }
 };
@@ -41,6 +53,18 @@ inline void sky_radiance(const Lighting& l, float y, float& r, float& g, float& 
   r = l.horizon.x + (l.zenith.x - l.horizon.x) * w_up + (l.ground.x - l.horizon.x) * w_down;
   g = l.horizon.y + (l.zenith.y - l.horizon.y) * w_up + (l.ground.y - l.horizon.y) * w_down;
   b = l.horizon.z + (l.zenith.z - l.horizon.z) * w_up + (l.ground.z - l.horizon.z) * w_down;
+}
+
+// The unoccluded sky irradiance over π at a normal whose vertical component
+// is ny, linearly interpolated in Lighting::irradiance (plain arithmetic, no
+// libm: the same bits on every lane and kernel).
+inline void sky_irradiance(const Lighting& l, float ny, float& r, float& g, float& b) {
+  const float f = (std::min(std::max(ny, -1.0f), 1.0f) + 1.0f) * (0.5f * static_cast<float>(kIrradianceBins));
+  const int i = std::min(static_cast<int>(f), kIrradianceBins - 1);
+  const float t = f - static_cast<float>(i);
+  r = l.irradiance[0][i] + t * (l.irradiance[0][i + 1] - l.irradiance[0][i]);
+  g = l.irradiance[1][i] + t * (l.irradiance[1][i + 1] - l.irradiance[1][i]);
+  b = l.irradiance[2][i] + t * (l.irradiance[2][i + 1] - l.irradiance[2][i]);
 }
 
 }  // namespace pathcast::render

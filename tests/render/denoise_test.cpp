@@ -193,6 +193,52 @@ TEST(Denoise, ErrorFallsAsSamplesGrowWithAndWithoutIt) {
   }
 }
 
+// Pixels next to a depth edge of the reference's exact AOVs (a silhouette).
+double silhouette_rmse(const Film& film, const Film& reference) {
+  double sum = 0.0;
+  int count = 0;
+  for (int y = 1; y + 1 < film.height; ++y)
+    for (int x = 1; x + 1 < film.width; ++x) {
+      const std::size_t p = reference.index(x, y);
+      bool edge = false;
+      for (std::size_t q : {reference.index(x + 1, y), reference.index(x - 1, y), reference.index(x, y + 1),
+                            reference.index(x, y - 1)})
+        edge |= !(std::abs(reference.depth[p] - reference.depth[q]) < 0.05f * reference.depth[p]);
+      if (!edge) continue;
+      for (int k = 0; k < 3; ++k) {
+        const double d = film.rgba[4 * p + k] - reference.rgba[4 * p + k];
+        sum += d * d;
+      }
+      ++count;
+    }
+  EXPECT_GT(count, 100);
+  return std::sqrt(sum / (3.0 * count));
+}
+
+TEST(Denoise, SamplesAcrossASilhouetteGetTheirOwnRays) {
+  // The samples of a pixel that hit another surface than its centre stay out
+  // of the filter and get edge_ao more sky rays (render/kernel/edge_rays.h):
+  // at silhouettes the frame gets closer to the converged one as edge_ao grows,
+  // and elsewhere nothing is lost.
+  // No sun: the sun term's antialiasing, which no sky ray changes, would hide the difference.
+  scene::Sun no_sun;
+  no_sun.intensity = 0.0;
+  const EmbreeScene scene(atrium_scene(), {}, no_sun);
+  const Film reference =
+      render(scene, nave_pose(), testing::settings(96, 60, scene::Integrator::Shaded, 256, 4), false);
+  const scene::RenderSettings s = testing::settings(96, 60, scene::Integrator::Shaded, 4, 2);
+  double previous = INFINITY;
+  for (int edge_ao : {0, 8, 32}) {
+    FrameOptions options;
+    options.denoise.edge_ao = edge_ao;
+    const Film film = render(scene, nave_pose(), s, true, 0, options);
+    const double e = silhouette_rmse(film, reference);
+    EXPECT_LT(e, previous) << "edge_ao " << edge_ao;
+    previous = e;
+    EXPECT_LT(rmse(film, reference), rmse(render(scene, nave_pose(), s, false), reference));
+  }
+}
+
 TEST(Denoise, AFrameIsAPureFunctionOfItsInputs) {
   const EmbreeScene scene(atrium_scene(), {}, {});
   const scene::RenderSettings s = testing::settings(45, 33, scene::Integrator::Shaded, 2, 2);

@@ -41,12 +41,17 @@ struct FrameContext {
   // hash (dimension kShutter) picks. None (0): every sample sees `camera`.
   const PinholeCamera::Basis* shutter_cameras;
   int shutter_bins;
+  // Extra sky rays of each sample that sees another surface than the pixel
+  // centre (kernel/edge_rays.h); such samples stay out of the filtered term.
+  int edge_ao = 0;
+  bool irradiance_weight = false;  // the sky term's weight is albedo × unoccluded sky irradiance (sky.h)
 };
 
 // Beauty of a packet's pixels: one sample, or the sum of several. The sky
 // term (sky light × albedo for shaded, visibility for ao) and the albedo it
-// is a multiple of (1 for ao; 0 on a miss) are part of r, g, b and also kept
-// apart: they are what the denoiser filters (render/denoise.h).
+// is a multiple of (1 for ao; 0 on a miss; for shaded × the unoccluded sky
+// irradiance when FrameContext::irradiance_weight) are part of r, g, b and
+// also kept apart: they are what the denoiser filters (render/denoise.h).
 struct alignas(64) Beauty {
   float r[kLanes], g[kLanes], b[kLanes];
   float hits[kLanes];
@@ -148,6 +153,12 @@ inline void shade_sample(const FrameContext& c, const Surface& s, int bx, int by
           out.sky_r[j] = s.ar[j] * sr[j], out.sky_g[j] = s.ag[j] * sg[j], out.sky_b[j] = s.ab[j] * sb[j];
           out.weight_r[j] = s.ar[j], out.weight_g[j] = s.ag[j], out.weight_b[j] = s.ab[j];
         }
+        if (c.irradiance_weight)
+          for (int j = 0; j < kLanes; ++j) {
+            float er, eg, eb;
+            sky_irradiance(c.light, s.ny[j], er, eg, eb);
+            out.weight_r[j] *= er, out.weight_g[j] *= eg, out.weight_b[j] *= eb;
+          }
       } else {
         const float open = c.ao_samples > 0 ? 0.0f : 1.0f;  // no rays: nothing is known to occlude
         for (int j = 0; j < kLanes; ++j) {

@@ -12,6 +12,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "render/kernel/edge_rays.h"
 #include "render/kernel/shading.h"
 
 namespace pathcast::render::kernel {
@@ -152,6 +153,12 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
                           surface, thread);
     write_aovs(surface, stage, sx, sy);
   }
+  // Samples on another surface than the centre's (kernel/edge_rays.h): the
+  // centre ray has been cast, so its surface is known.
+  const bool edges =
+      c.keep_terms && c.edge_ao > 0 && c.ao_samples > 0 && !centre_is_beauty && c.film->held.any();
+  const CentreSurface centre_surface(surface);
+  EdgeRays edge_rays(c, bx, by);
   if (centre_is_beauty) {
     shade_sample(c, surface, bx, by, 0, beauty);
   } else {
@@ -189,12 +196,15 @@ inline void render_block(const FrameContext& c, int bx, int by, int x_end, int y
       }
       if (sample == 0) {
         shade_sample(c, surface, bx, by, sample, beauty);
+        if (edges) edge_rays.take(surface, centre_surface.other(surface), sample, beauty);
       } else {
         Beauty more;
         shade_sample(c, surface, bx, by, sample, more);
+        if (edges) edge_rays.take(surface, centre_surface.other(surface), sample, more);
         accumulate(beauty, more);
       }
     }
+    if (edges) edge_rays.finish(beauty);
   }
   write_beauty(beauty, 1.0f / static_cast<float>(c.spp), c.keep_terms, stage, sx, sy);
 }
