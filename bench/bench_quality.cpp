@@ -2,6 +2,8 @@
 // flythrough are from a converged rendering of the same frames, what they
 // cost, and how much a held camera flickers, for the settings of the
 // quality/time curve — all in one run, in the same build.
+#include <sys/resource.h>
+
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -23,6 +25,8 @@ struct Setting {
   const char* label;
   int spp, ao_samples;
   bool denoise;
+  int edge_ao = render::DenoiseParams{}.edge_ao;         // extra sky rays of edge samples
+  bool irradiance = render::DenoiseParams{}.irradiance;  // demodulation by the sky irradiance
 };
 
 // sRGB values (0–1, transfer function, no quantisation or dither) of a
@@ -42,6 +46,15 @@ double rms_difference(const std::vector<float>& a, const std::vector<float>& b) 
     sum += d * d;
   }
   return std::sqrt(sum / static_cast<double>(a.size()));
+}
+
+// CPU seconds of this process (all its threads): on a shared machine the
+// wall time of a frame is mostly the share of the cores other processes left.
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 double psnr(double rmse) { return rmse > 0.0 ? 20.0 * std::log10(1.0 / rmse) : INFINITY; }
@@ -78,6 +91,8 @@ void run_quality(const Options& o) {
   }
   std::printf("converged reference: %.1f s for %zu frames\n", seconds_since(reference_start), frames.size());
 
+  // "edge 0, irr off": the first filter's demodulation, no edge rays (its
+  // normal weight was max(0, n·n')^32, now ^4: docs/quality.md#denoiser).
   const std::vector<Setting> settings = {
       {"old default", 1, 8, false},
       {"", 1, 8, true},
@@ -85,32 +100,49 @@ void run_quality(const Options& o) {
       {"", 2, 4, true},
       {"", 4, 2, false},
       {"new default", 4, 2, true},  // kDefault
+      {"", 4, 2, true, 0, false},
+      {"", 4, 2, true, 0},
+      {"", 4, 2, true, 4},
       {"", 4, 3, true},
       {"", 6, 2, true},
+      {"", 7, 1, true, 0},
+      {"", 8, 1, true, 0},
+      {"", 8, 1, true, 2},
       {"", 8, 1, true},
       {"", 16, 2, true},
   };
-  std::printf("%-12s %4s %3s %7s | %9s %8s | %8s %8s %8s | %8s\n", "setting", "spp", "ao", "denoise",
-              "ms/frame", "x old", "RMSE", "PSNR dB", "worst", "flicker");
+  auto options_for = [&](const Setting& st) {
+    render::FrameOptions fo;
+    fo.denoise.edge_ao = st.edge_ao;
+    fo.denoise.irradiance = st.irradiance;
+    return fo;
+  };
+  std::printf("%-12s %4s %3s %7s %4s %3s | %9s %8s %9s | %8s %8s %8s | %8s\n", "setting", "spp", "ao",
+              "denoise", "edge", "irr", "ms/frame", "x old", "x old CPU", "RMSE", "PSNR dB", "worst",
+              "flicker");
   render::Film film;
   // Timing rounds interleave the settings, so a change of load on a shared
   // machine affects them all alike.
-  std::vector<std::vector<double>> times(settings.size());
+  std::vector<std::vector<double>> times(settings.size()), cpu(settings.size());
   for (int r = 0; r < o.repeat; ++r)
     for (std::size_t i = 0; i < settings.size(); ++i) {
       const Setting& st = settings[i];
       const scene::RenderSettings s = settings_for(st.spp, st.ao_samples, st.denoise);
+      const render::FrameOptions fo = options_for(st);
       const auto start = Clock::now();
-      for (int k : frames) render::render_frame(scene, {pose_of(k), k}, s, film);
+      const double cpu_start = cpu_seconds();
+      for (int k : frames) render::render_frame(scene, {pose_of(k), k}, s, film, fo);
       times[i].push_back(seconds_since(start) / static_cast<double>(frames.size()));
+      cpu[i].push_back((cpu_seconds() - cpu_start) / static_cast<double>(frames.size()));
     }
-  const double old_ms = 1e3 * median(times[0]);
+  const double old_ms = 1e3 * median(times[0]), old_cpu = median(cpu[0]);
   for (std::size_t i = 0; i < settings.size(); ++i) {
     const Setting& st = settings[i];
     const scene::RenderSettings s = settings_for(st.spp, st.ao_samples, st.denoise);
+    const render::FrameOptions fo = options_for(st);
     double sum2 = 0.0, worst = 0.0;
     for (std::size_t f = 0; f < frames.size(); ++f) {
-      render::render_frame(scene, {pose_of(frames[f]), frames[f]}, s, film);
+      render::render_frame(scene, {pose_of(frames[f]), frames[f]}, s, film, fo);
       const double e = rms_difference(srgb(film), reference[f]);
       sum2 += e * e;
       worst = std::max(worst, e);
@@ -118,12 +150,14 @@ void run_quality(const Options& o) {
     const double ms = 1e3 * median(times[i]);
     const double rmse = std::sqrt(sum2 / static_cast<double>(frames.size()));
     // Held camera: two consecutive frame numbers, one pose.
-    render::render_frame(scene, {pose_of(held), held}, s, film);
+    render::render_frame(scene, {pose_of(held), held}, s, film, fo);
     const std::vector<float> first = srgb(film);
-    render::render_frame(scene, {pose_of(held), held + 1}, s, film);
+    render::render_frame(scene, {pose_of(held), held + 1}, s, film, fo);
     const double flicker = rms_difference(first, srgb(film));
-    std::printf("%-12s %4d %3d %7s | %9.1f %8.2f | %8.4f %8.2f %8.4f | %8.4f\n", st.label, st.spp,
-                st.ao_samples, st.denoise ? "on" : "off", ms, ms / old_ms, rmse, psnr(rmse), worst, flicker);
+    std::printf("%-12s %4d %3d %7s %4d %3s | %9.1f %8.2f %9.2f | %8.4f %8.2f %8.4f | %8.4f\n", st.label,
+                st.spp, st.ao_samples, st.denoise ? "on" : "off", st.denoise ? st.edge_ao : 0,
+                st.denoise && st.irradiance ? "on" : "off", ms, ms / old_ms, median(cpu[i]) / old_cpu, rmse,
+                psnr(rmse), worst, flicker);
     std::fflush(stdout);
   }
 
@@ -182,7 +216,7 @@ void run_quality(const Options& o) {
       "(RMSE: sRGB 0-1 over all pixels and channels, root mean square over the frames; worst: the worst "
       "frame's; PSNR from RMSE; flicker: RMS sRGB difference between frames %d and %d of a held camera; x "
       "old: "
-      "frame time / the old default's)\n",
+      "frame time / the old default's, wall and CPU time of the process)\n",
       held, held + 1);
 }
 
