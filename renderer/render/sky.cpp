@@ -1,3 +1,6 @@
+// The unoccluded sky irradiance table of Lighting (docs/quality.md#denoiser):
+// what the denoiser divides the sky term by, so that it filters the open
+// fraction of the sky.
 #include "render/sky.h"
 
 #include <algorithm>

@@ -18,6 +18,7 @@
 // block.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "render/kernel/shading.h"
