@@ -28,7 +28,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
-find_package(OpenImageIO REQUIRED)
+find_package(OpenImageIO REQUIRED)  # in the image module alone (renderer/image_oiio), and the tests
+find_package(Imath REQUIRED)  # half floats of the textures (renderer/scene/texture_image.cpp)
 find_package(OpenEXR 3 REQUIRED)  # EXR frames are written with it directly (renderer/output/exr_writer.h)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(libdeflate REQUIRED IMPORTED_TARGET libdeflate)  # EXR ZIP blocks (renderer/output/exr_zip.h)
@@ -45,8 +46,10 @@ if(_oiio_inc)
 endif()
 
 # Modules, bottom floor first: nothing below imports upward.
-#   base  -> path, scene -> render -> check -> io -> app
+#   base  -> image, path, scene -> render -> check -> io -> app
+# (image_oiio is the dlopen-ed image module, linked by nothing)
 add_subdirectory(renderer/base)
+add_subdirectory(renderer/image)
 add_subdirectory(renderer/path)
 add_subdirectory(renderer/scene)
 add_subdirectory(renderer/render)
@@ -57,6 +60,7 @@ add_subdirectory(renderer/interop)
 add_subdirectory(renderer/output)
 add_subdirectory(renderer/plot)
 add_subdirectory(renderer/app)
+add_subdirectory(renderer/image_oiio)
 include(PathcastInstall)
 
 if(PATHCAST_BUILD_TESTS OR PATHCAST_BUILD_FUZZERS)

@@ -3,8 +3,9 @@
 # product's own dependencies.
 add_executable(pathcast_bench
   bench_main.cpp bench_common.cpp bench_rays.cpp bench_engine.cpp bench_output.cpp bench_process.cpp bench_export.cpp bench_quality.cpp
-  raw_loop.cpp raw_scene.cpp alloc_count.cpp)
-target_link_libraries(pathcast_bench PRIVATE pathcast_app)
+  raw_loop.cpp raw_scene.cpp alloc_count.cpp
+  ${PROJECT_SOURCE_DIR}/tests/output/exr_oiio_reference.cpp)  # the OIIO EXR writer it compares with
+target_link_libraries(pathcast_bench PRIVATE pathcast_app OpenImageIO::OpenImageIO)
 # The raw loop gets the renderer's optimisation flags, so the comparison is
 # compiler-for-compiler fair (renderer/render/CMakeLists.txt).
 set_source_files_properties(raw_loop.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")

@@ -11,9 +11,11 @@
 #include <filesystem>
 #include <memory>
 
+#include "../tests/output/exr_oiio_reference.h"
 #include "app/render_job.h"
 #include "bench_common.h"
 #include "bench_options.h"
+#include "image/png_encoder.h"
 #include "output/exr_writer.h"
 #include "output/frame_writer.h"
 #include "output/half_convert.h"
@@ -240,10 +242,57 @@ void run_codecs(const Options& o) {
         bytes);
     row(std::string("  of which beauty float->half, ") + (f16c ? "F16C" : "portable"), t, bytes, false);
   }
-  for (int level : {0, 1, 3, 6}) {
-    const Timing t = time([&] { return output::encode_png(film, level); }, bytes);
-    row("PNG zlib level " + std::to_string(level), t, bytes, false);
-  }
+  // PNG (BENCHMARKS.md#png-encoding): the OIIO (libpng) writer pathcast
+  // used before — zlib level 1, libpng's per-row filter choice — and our
+  // encoder by filter and libdeflate level, on the same 8-bit pixels; every
+  // row decodes (OIIO) to exactly those pixels.
+  const std::vector<std::uint8_t> rgb8 = output::to_srgb8(film.rgba.data(), film.width, film.height, 4);
+  const auto png_same = [&](const std::vector<unsigned char>& png) {
+    OIIO::Filesystem::IOMemReader reader(png.data(), png.size());
+    OIIO::ImageSpec config;
+    void* proxy = &reader;
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    auto in = OIIO::ImageInput::open("frame.png", &config);
+    std::vector<std::uint8_t> back(rgb8.size());
+    return in && in->spec().nchannels == 3 &&
+           in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, back.data()) && back == rgb8;
+  };
+  const auto png_row = [&](const std::string& name, const Timing& t, const std::vector<unsigned char>& png) {
+    std::printf("%-40s %8.1f %8.1f %7.2f %10s %12s\n", name.c_str(), t.cpu_ms, t.wall_ms, png.size() / 1e6,
+                "-", png_same(png) ? "same pixels" : "DIFFERENT");
+  };
+  const Timing libpng = time(
+      [&] {
+        std::vector<unsigned char> png;
+        OIIO::Filesystem::IOVecOutput sink(png);
+        OIIO::ImageSpec spec(film.width, film.height, 3, OIIO::TypeDesc::UINT8);
+        void* proxy = &sink;
+        spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+        spec.attribute("png:compressionLevel", 1);
+        auto out = OIIO::ImageOutput::create("png");
+        if (!out || !out->open("frame.png", spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgb8.data()) ||
+            !out->close())
+          png.clear();
+        return png;
+      },
+      bytes);
+  png_row("PNG, OIIO/libpng zlib 1 (before)", libpng, bytes);
+  using F = image::PngFilter;
+  const std::pair<F, const char*> filters[] = {
+      {F::None, "none"}, {F::Sub, "sub"}, {F::Up, "up"}, {F::Paeth, "paeth"}, {F::Adaptive, "per-row"}};
+  for (const auto& [filter, filter_name] : filters)
+    for (int level : {1, 2, 4, 6}) {
+      image::PngOptions po;
+      po.level = level;
+      po.filter = filter;
+      const Timing t =
+          time([&] { return image::encode_png(rgb8.data(), film.width, film.height, 3, po); }, bytes);
+      png_row(std::string("PNG libdeflate ") + std::to_string(level) + ", " + filter_name +
+                  (filter == image::kPngFilter && level == image::kPngLevel ? " (default)" : ""),
+              t, bytes);
+    }
+  const Timing whole = time([&] { return output::encode_png(film); }, bytes);
+  row("PNG frame (sRGB + dither + default encoder)", whole, bytes, false);
   const Timing srgb = time(
       [&] {
         const std::vector<std::uint8_t> rgb = output::to_srgb8(film.rgba.data(), film.width, film.height, 4);

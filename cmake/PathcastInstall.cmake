@@ -1,5 +1,7 @@
 # Installation (`cmake --install build --prefix P`, README "Install"):
 #   P/bin/pathcast
+#   P/lib/pathcast/pathcast_oiio.so                    (the image module, loaded on demand:
+#                                                       docs/architecture.md#the-image-module)
 #   P/share/man/man1/pathcast.1                        (help2man, from the real --help)
 #   P/share/bash-completion/completions/pathcast       (scripts/gen-completion.sh, from the real --help)
 #   P/share/pathcast/{scenes,paths,jobs}               (the example files)
@@ -32,6 +34,9 @@ add_custom_command(OUTPUT ${_completion}
 add_custom_target(pathcast_install_files ALL DEPENDS ${_completion} $<$<BOOL:${HELP2MAN}>:${_man}>)
 
 install(TARGETS pathcast RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Always lib/pathcast (not the multiarch libdir): the binary finds it as
+# ../lib/pathcast/ from its own folder (renderer/image/image_module.h).
+install(TARGETS pathcast_oiio LIBRARY DESTINATION lib/pathcast)
 if(HELP2MAN)
   install(FILES ${_man} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 endif()

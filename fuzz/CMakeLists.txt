@@ -52,8 +52,11 @@ function(pathcast_fuzzer name)
   endif()
   add_test(NAME ${name}_seeds COMMAND ${name} ${mode} ${ARG_SEEDS})
   # The leaks of libraries we do not build, with why (as the sanitize preset).
+  # Textures are decoded by the image module, which is not next to the
+  # fuzzers (docs/architecture.md#the-image-module).
+  add_dependencies(${name} pathcast_oiio)
   set_tests_properties(${name}_seeds PROPERTIES LABELS fuzz ENVIRONMENT
-    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0")
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0;PATHCAST_IMAGE_MODULE=$<TARGET_FILE:pathcast_oiio>")
 endfunction()
 
 pathcast_fuzzer(fuzz_path_loader SEEDS ${path_seeds})
@@ -68,4 +71,4 @@ pathcast_fuzzer(fuzz_nerfstudio_import SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/f
 pathcast_fuzzer(fuzz_ply_check SEEDS ${mesh_seeds} ${CMAKE_CURRENT_SOURCE_DIR}/seeds/fuzz_ply_check
   LIBS pathcast_scene)
 pathcast_fuzzer(fuzz_obj_mtl SEEDS ${mesh_seeds} ${CMAKE_CURRENT_SOURCE_DIR}/seeds/fuzz_obj_mtl
-  LIBS pathcast_scene)
+  LIBS pathcast_scene OpenImageIO::OpenImageIO)  # OIIO writes its texture fixtures

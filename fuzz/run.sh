@@ -29,6 +29,8 @@ cd "$(dirname "$0")/.."
 
 mode=${1:-60}
 build=${PATHCAST_FUZZ_BUILD:-build-sanitize}
+# Textures are decoded by the image module, which is not next to the fuzzers.
+export PATHCAST_IMAGE_MODULE=${PATHCAST_IMAGE_MODULE:-$PWD/$build/pathcast_oiio.so}
 path_seeds="paths tests/data/paths/good tests/data/paths/bad"
 scene_seeds="scenes tests/data/scenes/bad"
 jobs_seeds="jobs tests/data/jobs"

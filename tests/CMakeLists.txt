@@ -34,15 +34,25 @@ function(pathcast_add_test name)
   if(slow)
     list(APPEND groups "slow=${slow}")
   endif()
+  # In-process tests find the image module by PATHCAST_IMAGE_MODULE (their
+  # binaries are not next to it); the binary run by cli tests finds it as
+  # users' does (docs/architecture.md#the-image-module).
+  # (A second variable goes in ENVIRONMENT_MODIFICATION: a list in
+  # ENVIRONMENT would be split into properties by gtest_discover_tests.)
+  set(module_env)
+  if(ARG_LABEL STREQUAL "unit")
+    set(module_env ENVIRONMENT_MODIFICATION "PATHCAST_IMAGE_MODULE=set:$<TARGET_FILE:pathcast_oiio>")
+  endif()
+  add_dependencies(${name} pathcast_oiio)
   foreach(group IN LISTS groups)
     string(REGEX REPLACE "=.*" "" label "${group}")
     string(REGEX REPLACE "^[a-z]+=" "" filter "${group}")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${filter}"
-      PROPERTIES LABELS ${label} ENVIRONMENT "PATHCAST_EXE=$<TARGET_FILE:pathcast>")
+      PROPERTIES LABELS ${label} ENVIRONMENT "PATHCAST_EXE=$<TARGET_FILE:pathcast>" ${module_env})
   endforeach()
 endfunction()
 
-foreach(dir base path scene render check generate io interop output plots cli farm browser)
+foreach(dir base image path scene render check generate io interop output plots cli farm browser)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

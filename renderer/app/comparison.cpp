@@ -1,6 +1,5 @@
 #include "app/comparison.h"
 
-#include <OpenImageIO/imageio.h>
 #include <tbb/parallel_for.h>
 
 #include <atomic>
@@ -13,6 +12,8 @@
 #include "app/method_list.h"
 #include "app/metrics_table.h"
 #include "base/error.h"
+#include "image/image_file.h"
+#include "image/image_module.h"
 #include "output/atomic_file.h"
 #include "output/video.h"
 #include "path/metrics.h"
@@ -34,21 +35,25 @@ double seconds_since(Clock::time_point start) {
 
 std::string method_name(path::OrientationMethod m) { return std::string(path::to_string(m)); }
 
-// A method's frame, read back exactly as written (8-bit sRGB RGB), so the
-// composed panel is the method's frame bit for bit outside its label box.
-OIIO::ImageBuf read_panel(const fs::path& file, int width, int height) {
-  auto in = OIIO::ImageInput::open(file.string());
-  if (!in) throw Error(ExitCode::NoInput, "cannot read frame " + file.string() + ": " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width != width || spec.height != height || spec.nchannels < 3)
+// A method's frame, read back exactly as written (8-bit sRGB RGB) by the
+// image module, so the composed panel is the method's frame bit for bit
+// outside its label box.
+image::Raster read_panel(const fs::path& file, int width, int height) {
+  std::string why;
+  const auto in = image::ImageFile::open(file.string(), PC_OPEN_READER, &why);
+  if (!in) throw Error(ExitCode::NoInput, "cannot read frame " + file.string() + ": " + why);
+  const image::ImageInfo& spec = in->info();
+  if (spec.width != width || spec.height != height || spec.channels < 3)
     throw Error(ExitCode::DataError, file.string() + ": expected a " + std::to_string(width) + "x" +
                                          std::to_string(height) + " RGB frame, found " +
                                          std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                                         " with " + std::to_string(spec.nchannels) +
+                                         " with " + std::to_string(spec.channels) +
                                          " channels (left by another run? --force re-renders)");
-  OIIO::ImageBuf buf(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8));
-  if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, buf.localpixels()))
-    throw Error(ExitCode::NoInput, "cannot read frame " + file.string() + ": " + in->geterror());
+  image::Raster buf(width, height, 3, image::PixelType::UInt8);
+  std::vector<std::uint8_t> pixels;
+  if (!in->read_u8(0, 3, pixels, &why))
+    throw Error(ExitCode::NoInput, "cannot read frame " + file.string() + ": " + why);
+  std::copy(pixels.begin(), pixels.end(), buf.data());
   return buf;
 }
 
@@ -57,11 +62,11 @@ OIIO::ImageBuf read_panel(const fs::path& file, int width, int height) {
 void check_complete_frames_fit(const RenderRequest& render, const FramePlan& plan) {
   if (plan.complete.empty()) return;
   const fs::path file = render.output->video_source(plan.complete.front());
-  auto in = OIIO::ImageInput::open(file.string());
+  const auto in = image::ImageFile::open(file.string(), PC_OPEN_READER, nullptr);
   if (!in) return;  // unreadable: composing reports it with the reason
-  if (in->spec().width != render.settings.width || in->spec().height != render.settings.height)
-    throw_usage_error(file.string() + " is " + std::to_string(in->spec().width) + "x" +
-                      std::to_string(in->spec().height) + ", but this comparison renders " +
+  if (in->info().width != render.settings.width || in->info().height != render.settings.height)
+    throw_usage_error(file.string() + " is " + std::to_string(in->info().width) + "x" +
+                      std::to_string(in->info().height) + ", but this comparison renders " +
                       std::to_string(render.settings.width) + "x" + std::to_string(render.settings.height) +
                       ": use --force to re-render, or another output directory");
 }
@@ -196,13 +201,13 @@ ComparisonResult ComparisonJob::run(const render::EmbreeScene& scene) const {
       if (StopOnSignals::requested() != 0) return;
       const int k = to_compose[i];
       const auto t0 = Clock::now();
-      std::vector<OIIO::ImageBuf> panels;
-      std::vector<const OIIO::ImageBuf*> pointers;
+      std::vector<image::Raster> panels;
+      std::vector<const image::Raster*> pointers;
       panels.reserve(renders_.size());
       for (const RenderRequest& render : renders_)
         panels.push_back(read_panel(render.output->video_source(k), r.settings.width, r.settings.height));
-      for (const OIIO::ImageBuf& p : panels) pointers.push_back(&p);
-      const OIIO::ImageBuf frame = composer.compose(pointers, renders_.front().camera.frame_time(k));
+      for (const image::Raster& p : panels) pointers.push_back(&p);
+      const image::Raster frame = composer.compose(pointers, renders_.front().camera.frame_time(k));
       const double compose_seconds = seconds_since(t0);
       const auto t1 = Clock::now();
       output::write_file_atomically(composed_frame(k), plot::encode_png(frame));

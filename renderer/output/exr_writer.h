@@ -4,7 +4,8 @@
 // predicts and deflates each block of scan lines into an in-memory stream.
 // With ZIP, pathcast deflates the blocks itself (exr_zip.h) and OpenEXR
 // writes the header and the table of block offsets.
-// The file content is what the OIIO reference writer (encode_exr_oiio)
+// The file content is what the OIIO reference writer (encode_exr_oiio, kept for the tests and
+// pathcast_bench in tests/output/exr_oiio_reference.h)
 // produces for the same AOVs: channels, types, pixel bits, header
 // attributes (names and types) and ZIP.
 #pragma once

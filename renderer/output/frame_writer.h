@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "image/png_encoder.h"
 #include "output/exr_encoding.h"
 #include "output/output_pattern.h"
 #include "path/camera_path.h"
@@ -52,9 +53,9 @@ double linear_to_srgb_table(float linear);
 // for any thread or frame order, unbiased on average. NaN maps to 0.
 std::vector<std::uint8_t> to_srgb8(const float* pixels, int width, int height, int channels);
 
-// zlib level for PNG: level 1 is several times faster than the default 6
-// on dithered 720p frames for a file about 10 % larger.
-inline constexpr int kPngCompressionLevel = 1;
+// libdeflate level for PNG (image/png_encoder.h; measured in
+// BENCHMARKS.md#png-encoding).
+inline constexpr int kPngCompressionLevel = image::kPngLevel;
 
 // EXR: half R G B A, then the passes of `encoding.aovs` (float Z, half
 // N.X N.Y N.Z, half albedo.R albedo.G albedo.B; default Z alone), ZIP (zlib
@@ -62,13 +63,8 @@ inline constexpr int kPngCompressionLevel = 1;
 // with OpenEXR directly (exr_writer.h). Throws Error 70 if OpenEXR fails.
 std::vector<unsigned char> encode_exr(const render::Film& film, const FrameMetadata& meta,
                                       const ExrEncoding& encoding = {});
-// The same file content through OIIO (ZIP only), as pathcast wrote it
-// before its own writer: the reference that tests and pathcast_bench hold
-// encode_exr's pixels and header against. Several times slower; not used
-// for output.
-std::vector<unsigned char> encode_exr_oiio(const render::Film& film, const FrameMetadata& meta,
-                                           scene::AovSet aovs = {});
-// PNG: 8-bit sRGB RGB, opaque (the sky colour is already in RGB where A = 0).
+// PNG: 8-bit sRGB RGB, opaque (the sky colour is already in RGB where A = 0),
+// tagged sRGB; our own encoder (image/png_encoder.h).
 std::vector<unsigned char> encode_png(const render::Film& film, int compression_level = kPngCompressionLevel);
 std::vector<unsigned char> encode_frame(const render::Film& film, const FrameMetadata& meta,
                                         ImageFormat format, const ExrEncoding& exr = {});

@@ -1,6 +1,5 @@
 #include "output/video.h"
 
-#include <OpenImageIO/imageio.h>
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
@@ -18,6 +17,8 @@
 #include <system_error>
 
 #include "base/error.h"
+#include "image/image_file.h"
+#include "image/image_module.h"
 #include "output/atomic_file.h"
 #include "output/frame_writer.h"
 
@@ -40,26 +41,24 @@ struct Rgb8Frame {
 };
 
 // A frame file as 8-bit sRGB RGB: PNG as stored, EXR through to_srgb8.
+// Read by the image module (image/image_file.h).
 Rgb8Frame read_rgb8(const fs::path& file) {
-  auto in = OIIO::ImageInput::open(file.string());
-  if (!in) {
-    throw Error(ExitCode::NoInput,
-                "cannot read frame '" + file.string() + "' for the video: " + OIIO::geterror());
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  Rgb8Frame f{spec.width, spec.height, {}};
-  const int nc = spec.nchannels;
+  std::string why;
+  const auto in = image::ImageFile::open(file.string(), PC_OPEN_READER, &why);
   const auto fail = [&] {
-    throw Error(ExitCode::NoInput,
-                "cannot read frame '" + file.string() + "' for the video: " + in->geterror());
+    throw Error(ExitCode::NoInput, "cannot read frame '" + file.string() + "' for the video: " + why);
   };
-  if (std::string(in->format_name()) == "openexr") {
-    const int r = spec.channelindex("R"), g = spec.channelindex("G"), b = spec.channelindex("B");
+  if (!in) fail();
+  const image::ImageInfo& spec = in->info();
+  Rgb8Frame f{spec.width, spec.height, {}};
+  const int nc = spec.channels;
+  if (std::string(spec.format_name) == "openexr") {
+    const int r = spec.r, g = spec.g, b = spec.b;
     if (r < 0 || g < 0 || b < 0) {
       throw Error(ExitCode::NoInput, "frame '" + file.string() + "' has no R, G, B channels for the video");
     }
-    std::vector<float> all(static_cast<std::size_t>(f.width) * f.height * nc);
-    if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, all.data())) fail();
+    std::vector<float> all;
+    if (!in->read_float(0, nc, all, &why)) fail();
     std::vector<float> rgb(static_cast<std::size_t>(f.width) * f.height * 3);
     for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i) {
       rgb[3 * i] = all[nc * i + r];
@@ -69,8 +68,8 @@ Rgb8Frame read_rgb8(const fs::path& file) {
     f.rgb = to_srgb8(rgb.data(), f.width, f.height, 3);
   } else {
     // PNG (or any 8-bit image): take the first three channels, grey replicated.
-    std::vector<std::uint8_t> all(static_cast<std::size_t>(f.width) * f.height * nc);
-    if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::UINT8, all.data())) fail();
+    std::vector<std::uint8_t> all;
+    if (!in->read_u8(0, nc, all, &why)) fail();
     f.rgb.resize(static_cast<std::size_t>(f.width) * f.height * 3);
     for (std::size_t i = 0, n = f.rgb.size() / 3; i < n; ++i)
       for (int c = 0; c < 3; ++c) f.rgb[3 * i + c] = all[nc * i + (c < nc ? c : 0)];
@@ -237,6 +236,9 @@ void check_ffmpeg(const fs::path& output, const VideoSettings& settings) {
   if (!ffmpeg_has_encoder(settings.ffmpeg, encoder))
     video_error(output, "'" + settings.ffmpeg + "' has no " + encoder + " encoder for " +
                             std::string(to_string(settings.codec)) + " (see 'ffmpeg -encoders')");
+  // The frames are read back through the image module: a broken install
+  // fails here, before the first frame, not after the last.
+  image::require_image_module();
 }
 
 void encode_video(const std::vector<fs::path>& frames, const fs::path& output,

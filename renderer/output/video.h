@@ -41,7 +41,9 @@ void encode_video(const std::vector<std::filesystem::path>& frames, const std::f
 // Whether settings.ffmpeg can be started (found in PATH, or the path it names
 // is an executable file); check_ffmpeg throws the exit-73 error encode_video
 // would, so a run can fail before it renders any frame. check_ffmpeg also
-// asks ffmpeg (-encoders) whether it has the codec's encoder.
+// asks ffmpeg (-encoders) whether it has the codec's encoder, and loads the
+// image module that reads the frames back (Error 70 if it cannot,
+// image/image_module.h).
 bool ffmpeg_available(const VideoSettings& settings = {});
 void check_ffmpeg(const std::filesystem::path& output, const VideoSettings& settings = {});
 

@@ -18,7 +18,7 @@ int auto_strip_height(int panel_h, int requested) {
   return g;
 }
 
-// Raw access to the composed frame (a local, contiguous ImageBuf).
+// Raw access to the composed frame (a contiguous image::Raster).
 struct FrameView {
   unsigned char* base;
   std::size_t row_bytes;
@@ -97,42 +97,43 @@ PixelRect ComparisonComposer::panel_rect(int i) const {
 PixelRect ComparisonComposer::label_box(int i) const { return labels_.at(i).box; }
 PixelRect ComparisonComposer::strip_rect() const { return {0, panel_h_, width(), height()}; }
 
-void ComparisonComposer::compose(std::span<const OIIO::ImageBuf* const> panels, double t,
-                                 OIIO::ImageBuf& out) const {
+void ComparisonComposer::compose(std::span<const image::Raster* const> panels, double t,
+                                 image::Raster& out) const {
+  using image::PixelType;
   if (static_cast<int>(panels.size()) != panel_count())
     throw Error(ExitCode::Internal,
                 fmt::format("comparison frame needs {} panels, got {}", panel_count(), panels.size()));
-  const OIIO::TypeDesc in_format = panels[0]->spec().format;
+  const PixelType in_format = panels[0]->type();
   for (std::size_t i = 0; i < panels.size(); ++i) {
-    const OIIO::ImageSpec& s = panels[i]->spec();
-    if (s.width != panel_w_ || s.height != panel_h_ || s.nchannels < 3 || s.nchannels > 4 ||
-        s.format != in_format)
+    const image::Raster& s = *panels[i];
+    if (s.width() != panel_w_ || s.height() != panel_h_ || s.channels() < 3 || s.channels() > 4 ||
+        s.type() != in_format)
       throw Error(ExitCode::Internal,
-                  fmt::format("panel {} is {}x{}x{} {}, expected {}x{} RGB(A) {}", i, s.width, s.height,
-                              s.nchannels, s.format.c_str(), panel_w_, panel_h_, in_format.c_str()));
+                  fmt::format("panel {} is {}x{}x{} {}, expected {}x{} RGB(A) {}", i, s.width(), s.height(),
+                              s.channels(), image::to_string(s.type()), panel_w_, panel_h_,
+                              image::to_string(in_format)));
   }
-  const bool u8 = in_format == OIIO::TypeDesc::UINT8;
-  const OIIO::TypeDesc format = u8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
-  const OIIO::ImageSpec& os = out.spec();
-  if (os.width != width() || os.height != height() || os.nchannels != 3 || os.format != format ||
-      !out.localpixels())
-    out.reset(OIIO::ImageSpec(width(), height(), 3, format));
-  const FrameView f{static_cast<unsigned char*>(out.localpixels()),
-                    static_cast<std::size_t>(out.spec().scanline_bytes()), u8};
-  const std::size_t px_bytes = 3 * format.size();
+  const bool u8 = in_format == PixelType::UInt8;
+  const PixelType format = u8 ? PixelType::UInt8 : PixelType::Float;
+  if (out.width() != width() || out.height() != height() || out.channels() != 3 || out.type() != format)
+    out = image::Raster(width(), height(), 3, format);
+  const FrameView f{out.data(), out.row_bytes(), u8};
+  const std::size_t px_bytes = out.pixel_bytes();
 
   // Panels, bit for bit: rows are copied when the layout allows, otherwise
-  // OIIO converts (exactly, for half or float to float) into the frame.
+  // converted value by value (exactly: 8-bit to 8-bit, half or float to float).
   for (int i = 0; i < panel_count(); ++i) {
-    const OIIO::ImageBuf& p = *panels[i];
-    const OIIO::ROI roi = p.roi();
-    if (p.localpixels() && p.spec().nchannels == 3 && p.spec().format == format) {
+    const image::Raster& p = *panels[i];
+    if (p.channels() == 3 && p.type() == format) {
       for (int y = 0; y < panel_h_; ++y)
-        std::memcpy(f.pixel(i * panel_w_, y), p.pixeladdr(roi.xbegin, roi.ybegin + y), panel_w_ * px_bytes);
-    } else if (!p.get_pixels(
-                   OIIO::ROI(roi.xbegin, roi.xend, roi.ybegin, roi.yend, roi.zbegin, roi.zbegin + 1, 0, 3),
-                   format, f.pixel(i * panel_w_, 0), px_bytes, f.row_bytes)) {
-      throw Error(ExitCode::Internal, fmt::format("cannot read panel {}: {}", i, p.geterror()));
+        std::memcpy(f.pixel(i * panel_w_, y), p.pixel(0, y), panel_w_ * px_bytes);
+    } else if (u8) {
+      for (int y = 0; y < panel_h_; ++y)
+        for (int x = 0; x < panel_w_; ++x) std::memcpy(f.pixel(i * panel_w_ + x, y), p.pixel(x, y), 3);
+    } else {
+      for (int y = 0; y < panel_h_; ++y)
+        for (int x = 0; x < panel_w_; ++x)
+          for (int c = 0; c < 3; ++c) f.set(i * panel_w_ + x, y, c, p.get(x, y, c));
     }
   }
 
@@ -173,8 +174,8 @@ void ComparisonComposer::compose(std::span<const OIIO::ImageBuf* const> panels, 
   }
 }
 
-OIIO::ImageBuf ComparisonComposer::compose(std::span<const OIIO::ImageBuf* const> panels, double t) const {
-  OIIO::ImageBuf out;
+image::Raster ComparisonComposer::compose(std::span<const image::Raster* const> panels, double t) const {
+  image::Raster out;
   compose(panels, t, out);
   return out;
 }

@@ -14,12 +14,11 @@
 // The paths are read only while the constructor runs.
 #pragma once
 
-#include <OpenImageIO/imagebuf.h>
-
 #include <span>
 #include <string>
 #include <vector>
 
+#include "image/raster.h"
 #include "plot/compose_strip.h"
 #include "plot/plot_motion.h"
 #include "plot/text_raster.h"
@@ -65,8 +64,8 @@ class ComparisonComposer {
   // panel_height(), 3 or 4 channels (alpha is dropped), all of one pixel
   // format; 8-bit panels give an 8-bit frame, anything else a float frame.
   // Throws Error(Internal) on a mismatch.
-  void compose(std::span<const OIIO::ImageBuf* const> panels, double t, OIIO::ImageBuf& out) const;
-  OIIO::ImageBuf compose(std::span<const OIIO::ImageBuf* const> panels, double t) const;
+  void compose(std::span<const image::Raster* const> panels, double t, image::Raster& out) const;
+  image::Raster compose(std::span<const image::Raster* const> panels, double t) const;
 
  private:
   struct Label {

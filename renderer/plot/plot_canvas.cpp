@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace pathcast::plot {
 namespace {
@@ -159,14 +160,13 @@ void Canvas::draw_text(const TextMask& m, int x, int y, Rgb colour) {
       blend(left + mx, top + my, colour, m.at(mx, my));
 }
 
-OIIO::ImageBuf Canvas::to_image(OIIO::TypeDesc format) const {
-  OIIO::ImageBuf img(OIIO::ImageSpec(w_, h_, 3, format));
-  if (format == OIIO::TypeDesc::UINT8) {
-    std::vector<unsigned char> bytes(rgb_.size());
-    for (std::size_t i = 0; i < rgb_.size(); ++i) bytes[i] = to_byte(rgb_[i]);
-    img.set_pixels(OIIO::ROI(0, w_, 0, h_, 0, 1, 0, 3), OIIO::TypeDesc::UINT8, bytes.data());
+image::Raster Canvas::to_image(image::PixelType format) const {
+  const bool u8 = format == image::PixelType::UInt8;
+  image::Raster img(w_, h_, 3, u8 ? image::PixelType::UInt8 : image::PixelType::Float);
+  if (u8) {
+    for (std::size_t i = 0; i < rgb_.size(); ++i) img.data()[i] = to_byte(rgb_[i]);
   } else {
-    img.set_pixels(OIIO::ROI(0, w_, 0, h_, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, rgb_.data());
+    std::memcpy(img.data(), rgb_.data(), rgb_.size() * sizeof(float));
   }
   return img;
 }

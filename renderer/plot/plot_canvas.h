@@ -5,12 +5,11 @@
 // `dst·(1−c) + colour·c`. Coordinates are pixels, (0,0) the top-left corner.
 #pragma once
 
-#include <OpenImageIO/imagebuf.h>
-
 #include <algorithm>
 #include <span>
 #include <vector>
 
+#include "image/raster.h"
 #include "plot/plot_model.h"
 #include "plot/text_raster.h"
 
@@ -59,8 +58,8 @@ class Canvas {
   // Blends a text mask whose baseline origin lands at pixel (x, y).
   void draw_text(const TextMask& mask, int x, int y, Rgb colour);
 
-  // 8-bit (rounded, clamped) or float RGB image of the canvas.
-  OIIO::ImageBuf to_image(OIIO::TypeDesc format = OIIO::TypeDesc::UINT8) const;
+  // 8-bit (to_byte) or float RGB image of the canvas.
+  image::Raster to_image(image::PixelType format = image::PixelType::UInt8) const;
 
  private:
   void blend(int x, int y, Rgb colour, float coverage);

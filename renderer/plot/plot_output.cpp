@@ -38,7 +38,7 @@ PlotFiles write_plot(const Plot& plot, const PlotStyle& style, const std::filesy
   const std::string svg = render_plot_svg(plot, layout, style);
   Canvas canvas(style.width, style.height, kBackground);
   draw_plot(canvas, plot, layout, style, font);
-  const std::vector<unsigned char> png = encode_png(canvas.to_image(OIIO::TypeDesc::UINT8));
+  const std::vector<unsigned char> png = encode_png(canvas.to_image(image::PixelType::UInt8));
 
   PlotFiles files{with_suffix(out_stem, ".svg"), with_suffix(out_stem, ".png")};
   output::write_file_atomically(files.svg,

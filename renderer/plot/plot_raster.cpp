@@ -1,11 +1,9 @@
 #include "plot/plot_raster.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
 #include <cmath>
 
 #include "base/error.h"
+#include "image/png_encoder.h"
 
 namespace pathcast::plot {
 
@@ -112,33 +110,25 @@ void draw_plot(Canvas& c, const Plot& plot, const PlotLayout& L, const PlotStyle
   for (const TextItem& item : L.texts) draw_text_item(c, item, font);
 }
 
-OIIO::ImageBuf render_plot_image(const Plot& plot, const PlotStyle& style) {
+image::Raster render_plot_image(const Plot& plot, const PlotStyle& style) {
   const Font font(style.font_path);
   const PlotLayout layout = layout_plot(plot, style, font);
   Canvas canvas(style.width, style.height, kBackground);
   draw_plot(canvas, plot, layout, style, font);
-  return canvas.to_image(OIIO::TypeDesc::UINT8);
+  return canvas.to_image(image::PixelType::UInt8);
 }
 
-std::vector<unsigned char> encode_png(const OIIO::ImageBuf& image) {
-  // The writer wants contiguous 8-bit pixels: convert anything else first.
-  const OIIO::ImageBuf* src = &image;
-  OIIO::ImageBuf converted;
-  if (image.spec().format != OIIO::TypeDesc::UINT8 || !image.localpixels()) {
-    if (!converted.copy(image, OIIO::TypeDesc::UINT8))
-      throw Error(ExitCode::Internal, "cannot convert image for PNG: " + converted.geterror());
-    src = &converted;
-  }
-  std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput proxy(bytes);
-  auto out = OIIO::ImageOutput::create("png");
-  if (!out) throw Error(ExitCode::Internal, "OpenImageIO has no PNG writer");
-  OIIO::ImageSpec spec(src->spec().width, src->spec().height, src->spec().nchannels, OIIO::TypeDesc::UINT8);
-  if (!out->set_ioproxy(&proxy) || !out->open("plot.png", spec) ||
-      !out->write_image(OIIO::TypeDesc::UINT8, src->localpixels()) || !out->close())
-    throw Error(ExitCode::Internal, "cannot encode PNG: " + out->geterror());
-  if (bytes.empty()) throw Error(ExitCode::Internal, "PNG encoder produced no bytes");
-  return bytes;
+std::vector<unsigned char> encode_png(const image::Raster& image) {
+  if (image.empty()) throw Error(ExitCode::Internal, "cannot encode an empty image as PNG");
+  if (image.type() == image::PixelType::UInt8)
+    return image::encode_png(image.data(), image.width(), image.height(), image.channels());
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(image.width()) * image.height() *
+                                  image.channels());
+  std::size_t i = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x)
+      for (int c = 0; c < image.channels(); ++c) bytes[i++] = to_byte(image.get(x, y, c));
+  return image::encode_png(bytes.data(), image.width(), image.height(), image.channels());
 }
 
 }  // namespace pathcast::plot

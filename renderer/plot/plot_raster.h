@@ -2,11 +2,11 @@
 // anti-aliased (plot_canvas.h), text by our FreeType rasteriser (text_raster.h).
 #pragma once
 
-#include <OpenImageIO/imagebuf.h>
-
+#include <cmath>
 #include <string>
 #include <vector>
 
+#include "image/raster.h"
 #include "plot/plot_canvas.h"
 #include "plot/plot_layout.h"
 
@@ -38,10 +38,10 @@ void draw_plot(Canvas& canvas, const Plot& plot, const PlotLayout& layout, const
 void draw_text_item(Canvas& canvas, const TextItem& item, const Font& font);
 
 // The plot as an 8-bit RGB image of style.width × style.height.
-OIIO::ImageBuf render_plot_image(const Plot& plot, const PlotStyle& style);
+image::Raster render_plot_image(const Plot& plot, const PlotStyle& style);
 
-// PNG file bytes of an 8-bit RGB image, encoded in memory. Throws
-// Error(Internal) if the encoder fails.
-std::vector<unsigned char> encode_png(const OIIO::ImageBuf& image);
+// PNG file bytes of a 1–4 channel image (image/png_encoder.h); float
+// values become 8-bit by to_byte. Throws Error(Internal) if the encoder fails.
+std::vector<unsigned char> encode_png(const image::Raster& image);
 
 }  // namespace pathcast::plot

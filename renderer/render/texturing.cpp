@@ -1,9 +1,5 @@
 #include "render/texturing.h"
 
-#include <OpenImageIO/imagecache.h>
-#include <OpenImageIO/imageio.h>
-#include <OpenImageIO/texture.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -14,6 +10,7 @@
 #include <mutex>
 
 #include "base/error.h"
+#include "image/image_module.h"
 
 namespace pathcast::render {
 
@@ -21,113 +18,28 @@ namespace {
 
 using scene::TextureImage;
 
-constexpr int kTile = 64;  // texels per tile side in the cache
-constexpr const char* kImageAttribute = "pathcast:image";
-
-// Serves a decoded TextureImage to the ImageCache as a tiled, MIP-mapped
-// half-float RGB image. The image comes by pointer in the open() config.
-class MemoryTextureInput final : public OIIO::ImageInput {
- public:
-  const char* format_name() const override { return "pathcast-memory"; }
-  int supports(OIIO::string_view /*feature*/) const override { return 0; }
-  bool valid_file(const std::string& /*filename*/) const override { return true; }
-  bool open(const std::string& /*name*/, OIIO::ImageSpec& /*spec*/) override {
-    errorfmt("a pathcast texture opens only with its image in the config");
-    return false;
-  }
-  bool open(const std::string& /*name*/, OIIO::ImageSpec& newspec, const OIIO::ImageSpec& config) override {
-    const OIIO::ParamValue* p = config.find_attribute(kImageAttribute, OIIO::TypeDesc::PTR);
-    if (p == nullptr) return open("", newspec);
-    image_ = *static_cast<const TextureImage* const*>(p->data());
-    if (!seek_subimage(0, 0)) return false;
-    newspec = m_spec;
-    return true;
-  }
-  bool close() override { return true; }
-  int current_subimage() const override { return 0; }
-  int current_miplevel() const override { return level_; }
-  bool seek_subimage(int subimage, int miplevel) override {
-    if (image_ == nullptr || subimage != 0 || miplevel < 0 ||
-        miplevel >= static_cast<int>(image_->levels.size()))
-      return false;
-    level_ = miplevel;
-    const TextureImage::Level& l = image_->levels[miplevel];
-    m_spec = OIIO::ImageSpec(l.width, l.height, 3, OIIO::TypeDesc::HALF);
-    m_spec.tile_width = m_spec.tile_height = kTile;
-    m_spec.tile_depth = 1;
-    m_spec.attribute("oiio:ColorSpace", "Linear");
-    m_spec.attribute("textureformat", "Plain Texture");
-    return true;
-  }
-  // The reads use their own level, not the current one: they change no state.
-  bool read_native_scanline(int subimage, int miplevel, int y, int /*z*/, void* data) override {
-    const TextureImage::Level* level = level_of(subimage, miplevel);
-    if (level == nullptr || y < 0 || y >= level->height) return false;
-    const TextureImage::Level& l = *level;
-    std::memcpy(data, &l.rgb[3 * static_cast<std::size_t>(y) * l.width], 3 * sizeof(std::uint16_t) * l.width);
-    return true;
-  }
-  bool read_native_tile(int subimage, int miplevel, int x, int y, int /*z*/, void* data) override {
-    const TextureImage::Level* level = level_of(subimage, miplevel);
-    if (level == nullptr) return false;
-    const TextureImage::Level& l = *level;
-    auto* out = static_cast<std::uint16_t*>(data);
-    std::fill(out, out + 3 * kTile * kTile, std::uint16_t{0});  // texels past the image's edge
-    const int w = std::min(kTile, l.width - x);
-    for (int r = 0; r < kTile && y + r < l.height; ++r)
-      if (w > 0)
-        std::memcpy(out + 3 * r * kTile, &l.rgb[3 * (static_cast<std::size_t>(y + r) * l.width + x)],
-                    3 * sizeof(std::uint16_t) * w);
-    return true;
-  }
-
- private:
-  const TextureImage::Level* level_of(int subimage, int miplevel) const {
-    if (image_ == nullptr || subimage != 0 || miplevel < 0 ||
-        miplevel >= static_cast<int>(image_->levels.size()))
-      return nullptr;
-    return &image_->levels[miplevel];
-  }
-
-  const TextureImage* image_ = nullptr;
-  int level_ = 0;
-};
-
-OIIO::ImageInput* create_memory_input() { return new MemoryTextureInput; }
-
-// The process's TextureSystem, with its own cache (not OIIO's shared one,
-// which image writing uses): created once, never destroyed.
-OIIO::TextureSystem& texture_system() {
-  static OIIO::TextureSystem* const ts = [] {
-    OIIO::TextureSystem* t = OIIO::TextureSystem::create(/*shared=*/false);
-    t->attribute("max_memory_MB", 1024.0f);
-    return t;
-  }();
-  return *ts;
-}
+constexpr int kMaxLookups = 64;  // lookups handed to the image module at once
 
 // Handles by image, for the process: a texture is registered once however
-// many scenes use it, and the images stay alive while the cache may read them.
-struct Registered {
-  std::shared_ptr<const TextureImage> image;
-  OIIO::TextureSystem::TextureHandle* handle;
-};
-
-OIIO::TextureSystem::TextureHandle* handle_for(const std::shared_ptr<const TextureImage>& image) {
+// many scenes use it, and the images stay alive while the module's cache
+// may read their texels (image/module_abi.h).
+void* handle_for(const std::shared_ptr<const TextureImage>& image) {
   static std::mutex mutex;
-  static std::map<const TextureImage*, Registered> registry;
+  static std::map<const TextureImage*, std::shared_ptr<const TextureImage>> images;
+  static std::map<const TextureImage*, void*> handles;
   const std::lock_guard lock(mutex);
-  if (auto it = registry.find(image.get()); it != registry.end()) return it->second.handle;
-  OIIO::TextureSystem& ts = texture_system();
-  const OIIO::ustring name("pathcast-texture:" + std::to_string(registry.size()) + ":" + image->name);
-  OIIO::ImageSpec config;
-  const TextureImage* pointer = image.get();
-  config.attribute(kImageAttribute, OIIO::TypeDesc::PTR, &pointer);
-  ts.imagecache()->add_file(name, &create_memory_input, &config);
-  OIIO::TextureSystem::TextureHandle* handle = ts.get_texture_handle(name);
-  if (handle == nullptr || !ts.good(handle))
-    throw Error(ExitCode::Internal, "OpenImageIO refused the texture " + image->name + ": " + ts.geterror());
-  registry.emplace(image.get(), Registered{image, handle});
+  if (auto it = handles.find(image.get()); it != handles.end()) return it->second;
+  const PcImageModule& module = image::image_module();
+  const std::string name = "pathcast-texture:" + std::to_string(handles.size()) + ":" + image->name;
+  std::vector<PcTextureLevel> levels;
+  for (const TextureImage::Level& l : image->levels) levels.push_back({l.width, l.height, l.rgb.data()});
+  char error[1024] = "";
+  void* handle =
+      module.texture_add(name.c_str(), levels.data(), static_cast<int>(levels.size()), error, sizeof error);
+  if (handle == nullptr)
+    throw Error(ExitCode::Internal, "OpenImageIO refused the texture " + image->name + ": " + error);
+  images.emplace(image.get(), image);
+  handles.emplace(image.get(), handle);
   return handle;
 }
 
@@ -139,7 +51,7 @@ float dot3(const float* a, const float* b) { return a[0] * b[0] + a[1] * b[1] + 
 // world-space gradients of u and v on the triangle's plane (3 + 3).
 struct TextureTable::Geometry {
   std::shared_ptr<const TextureImage> image;
-  OIIO::TextureSystem::TextureHandle* handle = nullptr;
+  void* handle = nullptr;
   std::vector<float> triangles;
 };
 
@@ -172,41 +84,43 @@ void TextureTable::add(unsigned geom_id, const scene::TriangleMesh& mesh) {
 
 void TextureTable::apply(const TextureQuery* queries, int count, float* r, float* g, float* b,
                          TextureThread& thread) const {
-  OIIO::TextureSystem& ts = texture_system();
-  if (thread.perthread == nullptr) thread.perthread = ts.get_perthread_info();
-  auto* perthread = static_cast<OIIO::TextureSystem::Perthread*>(thread.perthread);
-  OIIO::TextureOpt opt;
-  opt.swrap = opt.twrap = OIIO::TextureOpt::WrapPeriodic;
-  opt.mipmode = OIIO::TextureOpt::MipModeAniso;
-  opt.interpmode = OIIO::TextureOpt::InterpBilinear;
-  opt.anisotropic = 8;
-  for (int k = 0; k < count; ++k) {
-    const TextureQuery& q = queries[k];
-    const Geometry& geometry = *geometry_[q.geom];
-    const float* t = &geometry.triangles[12 * static_cast<std::size_t>(q.prim)];
-    const float u = t[0] + q.u * t[2] + q.v * t[4];
-    const float v = t[1] + q.u * t[3] + q.v * t[5];
-    // Ray differential on the hit's plane: P(x) = o + s(x)·D(x) with
-    // s = depth at the hit, so dP/dx = s·(dD/dx − D·(n·dD/dx)/(n·D)).
-    float derivative[4];  // ds/dx, dt/dx, ds/dy, dt/dy
-    const float nd = dot3(q.n, q.D);
-    for (int axis = 0; axis < 2; ++axis) {
-      const float* dd = axis == 0 ? q.dDdx : q.dDdy;
-      const float along = dot3(q.n, dd) / nd;
-      const float dp[3] = {q.depth * (dd[0] - q.D[0] * along), q.depth * (dd[1] - q.D[1] * along),
-                           q.depth * (dd[2] - q.D[2] * along)};
-      derivative[2 * axis] = dot3(t + 6, dp);
-      derivative[2 * axis + 1] = -dot3(t + 9, dp);  // t = 1 − v
+  const PcImageModule& module = image::image_module();
+  if (thread.perthread == nullptr) thread.perthread = module.texture_thread();
+  void* handles[kMaxLookups];
+  float coords[6 * kMaxLookups], texels[3 * kMaxLookups];
+  for (int first = 0; first < count; first += kMaxLookups) {
+    const int n = std::min(kMaxLookups, count - first);
+    for (int k = 0; k < n; ++k) {
+      const TextureQuery& q = queries[first + k];
+      const Geometry& geometry = *geometry_[q.geom];
+      const float* t = &geometry.triangles[12 * static_cast<std::size_t>(q.prim)];
+      const float u = t[0] + q.u * t[2] + q.v * t[4];
+      const float v = t[1] + q.u * t[3] + q.v * t[5];
+      // Ray differential on the hit's plane: P(x) = o + s(x)·D(x) with
+      // s = depth at the hit, so dP/dx = s·(dD/dx − D·(n·dD/dx)/(n·D)).
+      float* c = coords + 6 * k;  // s, t, ds/dx, dt/dx, ds/dy, dt/dy
+      const float nd = dot3(q.n, q.D);
+      for (int axis = 0; axis < 2; ++axis) {
+        const float* dd = axis == 0 ? q.dDdx : q.dDdy;
+        const float along = dot3(q.n, dd) / nd;
+        const float dp[3] = {q.depth * (dd[0] - q.D[0] * along), q.depth * (dd[1] - q.D[1] * along),
+                             q.depth * (dd[2] - q.D[2] * along)};
+        c[2 + 2 * axis] = dot3(t + 6, dp);
+        c[3 + 2 * axis] = -dot3(t + 9, dp);  // t = 1 − v
+      }
+      for (int d = 2; d < 6; ++d)
+        if (!std::isfinite(c[d])) c[d] = 1.0f;  // a grazing hit: the whole texture's average
+      c[0] = u;
+      c[1] = 1.0f - v;
+      handles[k] = geometry.handle;
     }
-    for (float& d : derivative)
-      if (!std::isfinite(d)) d = 1.0f;  // a grazing hit: the whole texture's average
-    float texel[3] = {0.0f, 0.0f, 0.0f};
-    if (!ts.texture(geometry.handle, perthread, opt, u, 1.0f - v, derivative[0], derivative[1], derivative[2],
-                    derivative[3], 3, texel))
-      texel[0] = texel[1] = texel[2] = 0.0f;  // cannot happen for an in-memory image; black, not a guess
-    r[k] *= std::clamp(texel[0], 0.0f, 1.0f);
-    g[k] *= std::clamp(texel[1], 0.0f, 1.0f);
-    b[k] *= std::clamp(texel[2], 0.0f, 1.0f);
+    module.texture_lookup(thread.perthread, n, handles, coords, texels);
+    for (int k = 0; k < n; ++k) {
+      const float* texel = texels + 3 * k;
+      r[first + k] *= std::clamp(texel[0], 0.0f, 1.0f);
+      g[first + k] *= std::clamp(texel[1], 0.0f, 1.0f);
+      b[first + k] *= std::clamp(texel[2], 0.0f, 1.0f);
+    }
   }
 }
 

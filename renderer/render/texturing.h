@@ -1,11 +1,14 @@
 // Base-colour textures at primary hits, sampled with OpenImageIO's
-// TextureSystem (internal to render/; docs/formats.md#scene-files, README "Textures").
+// TextureSystem in the image module (image/module_abi.h,
+// docs/architecture.md#the-image-module; internal to render/;
+// docs/formats.md#scene-files, README "Textures").
 //
 // - One TextureSystem for the process, created on first use: every scene,
 //   frame and job shares its tile cache. Each decoded scene::TextureImage is
 //   registered once (a handle resolved at scene build, never per ray) and
 //   read by the cache from memory through a small ImageInput, as a tiled,
-//   MIP-mapped linear half-float image.
+//   MIP-mapped linear half-float image. The lanes of a packet are looked up
+//   in one call to the module.
 // - Lookups: bilinear within a level, anisotropic MIP filtering (at most
 //   8:1), periodic wrap. The footprint is a ray differential: how far one
 //   pixel to the right and down moves the hit on the triangle's plane,
@@ -35,7 +38,7 @@ struct TextureQuery {
 };
 
 // Per render thread: OIIO's per-thread state, fetched on the first lookup
-// of a tile (untextured scenes never touch OIIO).
+// of a tile (untextured scenes never load the image module).
 struct TextureThread {
   void* perthread = nullptr;
 };
@@ -60,7 +63,8 @@ class TextureTable {
   TextureTable& operator=(const TextureTable&) = delete;
 
   // Registers `mesh` (world-space positions, with a texture) as geometry
-  // `geom_id`. Throws Error(Internal) if OIIO refuses the texture.
+  // `geom_id`. Throws Error(Internal) if OIIO refuses the texture or the
+  // image module cannot be loaded.
   void add(unsigned geom_id, const scene::TriangleMesh& mesh);
 
   bool textured(unsigned geom) const { return flags_[geom] != 0; }

@@ -1,8 +1,6 @@
 #include "scene/texture_image.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/half.h>
-#include <OpenImageIO/imagebuf.h>
+#include <Imath/half.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +9,7 @@
 
 #include "base/colour.h"
 #include "base/error.h"
+#include "image/image_file.h"
 
 namespace pathcast::scene {
 
@@ -18,15 +17,7 @@ namespace {
 
 [[noreturn]] void bad(const std::string& message) { throw Error(ExitCode::DataError, message); }
 
-// OIIO's messages can span lines; errors are one line.
-std::string one_line(std::string text) {
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-  for (char& c : text)
-    if (c == '\n' || c == '\r') c = ' ';
-  return text.empty() ? "unknown error" : text;
-}
-
-std::uint16_t to_half(float v) { return half(v).bits(); }
+std::uint16_t to_half(float v) { return Imath::half(v).bits(); }
 
 // Linear float RGB (3 per texel) -> level 0 and its box-filtered MIP chain,
 // stored as half. Each coarser level averages 2×2 texels of the one above
@@ -61,33 +52,27 @@ std::shared_ptr<const TextureImage> build_levels(TextureImage image, std::vector
   return std::make_shared<const TextureImage>(std::move(image));
 }
 
-bool declared_linear(const OIIO::ImageSpec& spec) {
-  std::string space = spec.get_string_attribute("oiio:ColorSpace");
-  std::transform(space.begin(), space.end(), space.begin(), [](unsigned char c) { return std::tolower(c); });
-  return space == "linear" || space == "scene_linear" || space == "lin_srgb";
-}
-
-// A decoded OIIO image -> TextureImage (RGB of the first channels, sRGB
-// decoded when the file is integer-valued and not declared linear).
-std::shared_ptr<const TextureImage> from_buffer(OIIO::ImageBuf& buf, const std::string& name) {
-  if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT)) bad("cannot read image: " + one_line(buf.geterror()));
-  const OIIO::ImageSpec& native = buf.nativespec();
-  const int w = native.width, h = native.height, n = native.nchannels;
+// A decoded image (the image module's, image/image_file.h) -> TextureImage
+// (RGB of the first channels, sRGB decoded when the file is integer-valued
+// and not declared linear).
+std::shared_ptr<const TextureImage> from_file(std::unique_ptr<image::ImageFile> file,
+                                              const std::string& error, const std::string& name) {
+  if (!file) bad("cannot read image: " + error);
+  const image::ImageInfo& native = file->info();
+  const int w = native.width, h = native.height, n = native.channels;
   if (w < 1 || h < 1 || n < 1) bad("cannot read image: it has no pixels");
   if (native.depth > 1) bad("cannot use a volume image as a texture");
   if (w > kMaxTextureSide || h > kMaxTextureSide || std::int64_t(w) * h > kMaxTextureTexels)
     bad("image of " + std::to_string(w) + "x" + std::to_string(h) + " texels: the limit is " +
         std::to_string(kMaxTextureSide) + " on a side and 2^28 texels");
-  std::vector<float> pixels(static_cast<std::size_t>(w) * h * n);
-  OIIO::ROI roi(native.x, native.x + w, native.y, native.y + h, 0, 1, 0, n);
-  if (!buf.get_pixels(roi, OIIO::TypeDesc::FLOAT, pixels.data()))
-    bad("cannot read image: " + one_line(buf.geterror()));
+  std::vector<float> pixels;
+  std::string why;
+  if (!file->read_float(0, n, pixels, &why)) bad("cannot read image: " + why);
   TextureImage image;
   image.name = name;
   image.source_channels = n;
-  image.source_type = native.format.c_str();
-  const bool integer = !native.format.is_floating_point();
-  image.srgb = integer && !declared_linear(native);
+  image.source_type = native.type_name;
+  image.srgb = !native.is_float && !native.declared_linear;
   const int colour_channels = n >= 3 ? 3 : 1;  // grey (and grey + alpha) is used as RGB
   std::vector<float> rgb(3 * static_cast<std::size_t>(w) * h);
   for (std::size_t i = 0; i < static_cast<std::size_t>(w) * h; ++i)
@@ -134,8 +119,9 @@ std::size_t TextureImage::bytes() const {
 
 std::shared_ptr<const TextureImage> load_texture_file(const std::string& path) {
   return cached("file:" + path, [&] {
-    OIIO::ImageBuf buf(path);
-    return from_buffer(buf, path);
+    std::string error;
+    auto file = image::ImageFile::open(path, PC_OPEN_DECODED, &error);
+    return from_file(std::move(file), error, path);
   });
 }
 
@@ -148,9 +134,9 @@ std::shared_ptr<const TextureImage> load_texture_bytes(const std::string& name,
   return cached(key, [&] {
     std::string extension = hint.empty() ? "png" : hint;
     if (extension == "jpeg") extension = "jpg";
-    OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
-    OIIO::ImageBuf buf("embedded." + extension, 0, 0, nullptr, nullptr, &reader);
-    return from_buffer(buf, name);
+    std::string error;
+    auto file = image::ImageFile::open_memory("embedded." + extension, bytes, PC_OPEN_DECODED, &error);
+    return from_file(std::move(file), error, name);
   });
 }
 

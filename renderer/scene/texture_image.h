@@ -1,6 +1,7 @@
 // Base-colour textures as data: an image file (or an image embedded in a
 // mesh file) decoded once, converted to linear RGB and MIP-mapped, ready for
-// render/texturing to hand to OpenImageIO's TextureSystem.
+// render/texturing to hand to the image module's texture sampler
+// (image/module_abi.h). Files are decoded by the image module (OpenImageIO).
 //
 // Colour: 8- and 16-bit images are sRGB-encoded (PNG/JPEG base colours are,
 // and glTF says so) unless the file declares itself linear; they are decoded

@@ -3,7 +3,7 @@
 # such as run_pathcast.cpp) — except render_*.cpp, below.
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER sources EXCLUDE REGEX "/render_[^/]*\\.cpp$")
-pathcast_add_test(cli_tests LABEL cli SOURCES ${sources} LIBS pathcast_io pathcast_plot nlohmann_json::nlohmann_json
+pathcast_add_test(cli_tests LABEL cli SOURCES ${sources} LIBS pathcast_io pathcast_plot OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
   SLOW SampleErrors.EveryBadFileHasItsPlaceAndMessage SceneErrors.EveryBadSceneHasItsStatusPlaceAndMessage
        BatchErrors.EveryBadJobsFileHasItsPlaceMessageAndStatus SampleUsage.BadFlagsAreUsageErrors
        SampleExamples.EveryExampleSamplesCleanly BatchSignals.* BatchShards.SlurmArrayVariables

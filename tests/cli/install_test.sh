@@ -13,7 +13,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 cmake --install "$build" --prefix "$prefix" >"$work/install.log" || { cat "$work/install.log"; fail "cmake --install"; }
 for f in bin/pathcast share/man/man1/pathcast.1 share/bash-completion/completions/pathcast \
   share/pathcast/scenes/primitives.yaml share/pathcast/paths/orbit.yaml share/pathcast/jobs/example.yaml \
-  share/doc/pathcast/README.md; do
+  share/doc/pathcast/README.md lib/pathcast/pathcast_oiio.so; do
   [ -s "$prefix/$f" ] || fail "$f was not installed"
 done
 
@@ -30,6 +30,34 @@ grep -q "^Subcommands:" "$work/bare.txt" || fail "a bare pathcast did not print 
 "$exe" render "$prefix/share/pathcast/scenes/primitives.yaml" "$prefix/share/pathcast/paths/orbit.yaml" \
   -o "$work/out/frame_####.png" --width 64 --height 36 --frames 0-1 --quiet
 [ -s "$work/out/frame_0000.png" ] && [ -s "$work/out/frame_0001.png" ] || fail "the installed binary wrote no frames"
+
+# A textured scene: its texture is decoded, and sampled, by the image module,
+# found from the installed binary as ../lib/pathcast/ (not from the build
+# tree, so no PATHCAST_IMAGE_MODULE).
+env -u PATHCAST_IMAGE_MODULE "$exe" render "$prefix/share/pathcast/scenes/textured.yaml" \
+  "$prefix/share/pathcast/paths/orbit.yaml" -o "$work/tex/frame_####.png" --width 64 --height 36 --frames 0 --quiet \
+  || fail "the installed binary could not render the textured scene"
+[ -s "$work/tex/frame_0000.png" ] || fail "the installed binary wrote no textured frame"
+# ...and the video of the frames (all of the path's, tiny), read back through the module too.
+env -u PATHCAST_IMAGE_MODULE "$exe" render "$prefix/share/pathcast/scenes/primitives.yaml" \
+  "$prefix/share/pathcast/paths/orbit.yaml" -o "$work/vid/frame_####.png" --width 32 --height 18 --spp 1 \
+  --video "$work/vid/orbit.mp4" --quiet || fail "the installed binary could not encode a video"
+[ -s "$work/vid/orbit.mp4" ] || fail "the installed binary wrote no video"
+# Without its module the binary says which file it tried, exit 70, before any frame.
+mv "$prefix/lib/pathcast/pathcast_oiio.so" "$work/moved.so"
+status=0
+env -u PATHCAST_IMAGE_MODULE "$exe" render "$prefix/share/pathcast/scenes/textured.yaml" \
+  "$prefix/share/pathcast/paths/orbit.yaml" -o "$work/none/frame_####.png" --width 64 --height 36 --frames 0 \
+  --quiet 2>"$work/none.txt" || status=$?
+[ "$status" -eq 70 ] || fail "a textured render without the image module exited $status, not 70"
+grep -qF "$prefix/lib/pathcast/pathcast_oiio.so" "$work/none.txt" || fail "the error does not name the module: $(cat "$work/none.txt")"
+[ "$(wc -l <"$work/none.txt")" -eq 1 ] || fail "the error is not one line: $(cat "$work/none.txt")"
+[ ! -e "$work/none" ] || [ -z "$(ls -A "$work/none")" ] || fail "frames were written without the image module"
+# An untextured render to PNG needs no module at all.
+env -u PATHCAST_IMAGE_MODULE "$exe" render "$prefix/share/pathcast/scenes/primitives.yaml" \
+  "$prefix/share/pathcast/paths/orbit.yaml" -o "$work/plain/frame_####.png" --width 64 --height 36 --frames 0 --quiet \
+  || fail "an untextured render needed the image module"
+mv "$work/moved.so" "$prefix/lib/pathcast/pathcast_oiio.so"
 
 # The man page renders and documents the commands and the exit statuses.
 page=$(LC_ALL=C.UTF-8 MANWIDTH=100 man -l -P cat "$prefix/share/man/man1/pathcast.1" 2>/dev/null)

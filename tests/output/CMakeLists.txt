@@ -10,7 +10,9 @@ set(logic_tests frame_selection_test.cpp progress_test.cpp output_pattern_test.c
 list(TRANSFORM logic_tests PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(REMOVE_ITEM sources ${logic_tests})
-pathcast_add_test(output_tests LABEL unit SOURCES ${sources} LIBS pathcast_app
+# exr_oiio_reference.cpp: the OIIO writer the EXR tests compare against.
+pathcast_add_test(output_tests LABEL unit SOURCES ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/exr_oiio_reference.cpp
+  LIBS pathcast_app OpenImageIO::OpenImageIO
   SLOW VideoCodecs.EveryCodecEncodesAndFfprobeNamesIt VideoCodecs.CrfChangesTheVideo)
 pathcast_add_test(output_logic_tests LABEL unit SOURCES ${logic_tests} LIBS pathcast_app)
 target_link_options(output_logic_tests PRIVATE -Wl,--as-needed)

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "../render/render_helpers.h"
+#include "exr_oiio_reference.h"
 #include "output/exr_writer.h"
 #include "output/frame_writer.h"
 #include "output/half_convert.h"

@@ -46,6 +46,15 @@ OIIO::ImageBuf picture_panel(int w, int h, float hue) {
   return img;
 }
 
+// compose() on OIIO images: the panels as rasters, the frame back as an image.
+OIIO::ImageBuf compose(const ComparisonComposer& c, std::span<const OIIO::ImageBuf* const> panels, double t) {
+  std::vector<image::Raster> rasters;
+  std::vector<const image::Raster*> pointers;
+  for (const OIIO::ImageBuf* p : panels) rasters.push_back(to_raster(*p));
+  for (const image::Raster& r : rasters) pointers.push_back(&r);
+  return to_imagebuf(c.compose(pointers, t));
+}
+
 bool inside(const PixelRect& r, int x, int y) { return x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1; }
 
 // Pixel of `frame` equals pixel (x - dx, y) of `panel`, channel by channel, as stored bits.
@@ -75,7 +84,7 @@ TEST(Compose, FrameIsNPanelsWideAndPanelPlusStripHighAndEven) {
                        b = noise_panel(96, 64, 3, OIIO::TypeDesc::UINT8, 2),
                        d = noise_panel(96, 64, 3, OIIO::TypeDesc::UINT8, 3);
   const OIIO::ImageBuf* panels[] = {&a, &b, &d};
-  const OIIO::ImageBuf frame = c.compose(panels, 1.0);
+  const OIIO::ImageBuf frame = compose(c, panels, 1.0);
   EXPECT_EQ(frame.spec().width, c.width());
   EXPECT_EQ(frame.spec().height, c.height());
   EXPECT_EQ(frame.spec().nchannels, 3);
@@ -89,7 +98,7 @@ void expect_panels_identical_outside_labels(OIIO::TypeDesc format, int channels)
   const OIIO::ImageBuf a = noise_panel(80, 60, channels, format, 7),
                        b = noise_panel(80, 60, channels, format, 8);
   const OIIO::ImageBuf* panels[] = {&a, &b};
-  const OIIO::ImageBuf frame = c.compose(panels, 2.0);
+  const OIIO::ImageBuf frame = compose(c, panels, 2.0);
   const OIIO::TypeDesc out_format =
       format == OIIO::TypeDesc::UINT8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
   ASSERT_EQ(frame.spec().format, out_format);
@@ -145,7 +154,7 @@ TEST(Compose, LabelBoxHoldsLegibleTextOverADarkenedPanel) {
   const float g[3] = {0.5f, 0.5f, 0.5f};
   OIIO::ImageBufAlgo::fill(grey, g);
   const OIIO::ImageBuf* panels[] = {&grey, &grey};
-  const OIIO::ImageBuf frame = c.compose(panels, 0.0);
+  const OIIO::ImageBuf frame = compose(c, panels, 0.0);
   for (int i = 0; i < 2; ++i) {
     const PixelRect box = c.label_box(i);
     int dark = 0, bright = 0, total = 0;
@@ -166,7 +175,7 @@ TEST(Compose, LabelBoxHoldsLegibleTextOverADarkenedPanel) {
 
 // Columns of the strip where `frame` differs from the static background.
 std::vector<int> changed_strip_columns(const ComparisonComposer& c, const OIIO::ImageBuf& frame) {
-  const OIIO::ImageBuf bg = c.strip().background().to_image(OIIO::TypeDesc::UINT8);
+  const OIIO::ImageBuf bg = to_imagebuf(c.strip().background().to_image(image::PixelType::UInt8));
   std::vector<int> cols;
   for (int x = 0; x < c.width(); ++x)
     for (int y = 0; y < c.strip_height(); ++y)
@@ -183,10 +192,14 @@ TEST(Compose, CursorFollowsTheFrameTimeAndNothingElseInTheStripChanges) {
   const ComparisonComposer c(two, 160, 90);
   const OIIO::ImageBuf a = noise_panel(160, 90, 3, OIIO::TypeDesc::UINT8, 3);
   const OIIO::ImageBuf* panels[] = {&a, &a};
+  const image::Raster raster = to_raster(a);
+  const image::Raster* rasters[] = {&raster, &raster};
+  image::Raster reused;  // one frame composed into again and again
   OIIO::ImageBuf frame;
   double last_x = -1;
   for (double t : {0.0, 0.8, 2.5, 3.9, 6.0}) {
-    c.compose(panels, t, frame);
+    c.compose(rasters, t, reused);
+    frame = to_imagebuf(reused);
     const std::vector<int> cols = changed_strip_columns(c, frame);
     ASSERT_FALSE(cols.empty()) << "no cursor at t = " << t;
     const double x = c.cursor_x(t);
@@ -206,7 +219,7 @@ TEST(Compose, StripShowsEveryMethodColour) {
   const OrbitPaths m;
   const auto three = m.three();
   const ComparisonComposer c(three, 200, 120);
-  const OIIO::ImageBuf bg = c.strip().background().to_image(OIIO::TypeDesc::UINT8);
+  const OIIO::ImageBuf bg = to_imagebuf(c.strip().background().to_image(image::PixelType::UInt8));
   for (std::size_t i = 0; i < three.size(); ++i) {
     const Rgb want = series_colour(i);
     const std::array<int, 3> w{static_cast<int>(std::lround(want.r * 255)),
@@ -227,7 +240,7 @@ TEST(Compose, LinearFloatFramesGetALinearStrip) {
   const OIIO::ImageBuf af = noise_panel(100, 60, 3, OIIO::TypeDesc::FLOAT, 4);
   const OIIO::ImageBuf* p8[] = {&a8, &a8};
   const OIIO::ImageBuf* pf[] = {&af, &af};
-  const OIIO::ImageBuf f8 = c.compose(p8, 1.0), ff = c.compose(pf, 1.0);
+  const OIIO::ImageBuf f8 = compose(c, p8, 1.0), ff = compose(c, pf, 1.0);
   int checked = 0;
   for (int y = c.panel_height(); y < c.height(); ++y)
     for (int x = 0; x < c.width(); ++x) {
@@ -257,7 +270,7 @@ TEST(Compose, MismatchedPanelsAreAnInternalError) {
        {std::span<const OIIO::ImageBuf* const>(one), std::span<const OIIO::ImageBuf* const>(wrong_size),
         std::span<const OIIO::ImageBuf* const>(mixed)}) {
     try {
-      (void)c.compose(panels, 0.0);
+      (void)compose(c, panels, 0.0);
       ADD_FAILURE() << "accepted bad panels";
     } catch (const Error& e) {
       EXPECT_EQ(e.code(), ExitCode::Internal);
@@ -274,8 +287,8 @@ TEST(Compose, SampleFrame) {
                        d = picture_panel(320, 180, 1.0f);
   const OIIO::ImageBuf* panels[] = {&a, &b, &d};
   const auto dir = test_output_dir("compose");
-  const OIIO::ImageBuf frame = c.compose(panels, 2.1);
-  output::write_file_atomically(dir / "compare_frame.png", encode_png(frame));
+  const OIIO::ImageBuf frame = compose(c, panels, 2.1);
+  output::write_file_atomically(dir / "compare_frame.png", encode_png(to_raster(frame)));
   OIIO::ImageBuf back((dir / "compare_frame.png").string());
   ASSERT_TRUE(back.read());
   EXPECT_EQ(back.spec().width, 960);

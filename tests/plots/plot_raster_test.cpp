@@ -158,7 +158,7 @@ TEST(PlotPng, EncodesInMemoryAsAValidPng) {
   const unsigned char magic[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
   EXPECT_TRUE(std::equal(magic, magic + 8, png.begin()));
   // The same canvas as float converts the same way.
-  EXPECT_EQ(encode_png(c.to_image(OIIO::TypeDesc::FLOAT)), png);
+  EXPECT_EQ(encode_png(c.to_image(image::PixelType::Float)), png);
 }
 
 }  // namespace

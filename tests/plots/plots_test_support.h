@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "image/raster.h"
 #include "path/camera_path.h"
 #include "path/keyframes.h"
 #include "plot/plot_motion.h"
@@ -84,6 +85,27 @@ inline std::array<int, 3> rgb8_at(const OIIO::ImageBuf& img, int x, int y) {
   img.getpixel(x, y, v, 3);
   return {static_cast<int>(std::lround(v[0] * 255)), static_cast<int>(std::lround(v[1] * 255)),
           static_cast<int>(std::lround(v[2] * 255))};
+}
+
+// The plot module's rasters and OIIO's images, pixel bits unchanged: the
+// tests build panels and inspect frames with OIIO.
+inline image::Raster to_raster(const OIIO::ImageBuf& img) {
+  const OIIO::ImageSpec& s = img.spec();
+  const image::PixelType type = s.format == OIIO::TypeDesc::UINT8  ? image::PixelType::UInt8
+                                : s.format == OIIO::TypeDesc::HALF ? image::PixelType::Half
+                                                                   : image::PixelType::Float;
+  image::Raster r(s.width, s.height, s.nchannels, type);
+  img.get_pixels(img.roi(), s.format, r.data());
+  return r;
+}
+
+inline OIIO::ImageBuf to_imagebuf(const image::Raster& r) {
+  const OIIO::TypeDesc format = r.type() == image::PixelType::UInt8  ? OIIO::TypeDesc::UINT8
+                                : r.type() == image::PixelType::Half ? OIIO::TypeDesc::HALF
+                                                                     : OIIO::TypeDesc::FLOAT;
+  OIIO::ImageBuf img(OIIO::ImageSpec(r.width(), r.height(), r.channels(), format));
+  img.set_pixels(img.roi(), format, r.data());
+  return img;
 }
 
 }  // namespace pathcast::plot::testing
