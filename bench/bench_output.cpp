@@ -12,10 +12,12 @@
 #include <memory>
 
 #include "../tests/output/exr_oiio_reference.h"
+#include "app/demo_assets.h"
 #include "app/render_job.h"
 #include "bench_common.h"
 #include "bench_options.h"
 #include "image/png_encoder.h"
+#include "io/scene_loader.h"
 #include "output/exr_writer.h"
 #include "output/frame_writer.h"
 #include "output/half_convert.h"
@@ -34,14 +36,28 @@ double cpu_seconds(clockid_t clock) {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+// The atrium as `pathcast render scenes/atrium.yaml` renders it: the
+// scene's own render settings (spp 4, ao 2, denoised), 1280x720.
+scene::SceneDescription shipped_atrium(std::int64_t triangles) {
+  io::Diagnostics diagnostics;
+  const scene::SceneDescription shipped =
+      io::parse_scene(app::demo_scene_yaml(), app::kDemoSceneName, diagnostics);
+  scene::SceneDescription d = atrium_scene(triangles, 1280, 720, scene::Integrator::Shaded);
+  d.render = shipped.render;
+  d.render.width = 1280;
+  d.render.height = 720;
+  return d;
+}
+
 }  // namespace
 
 void run_e2e(const Options& o) {
-  const scene::SceneDescription d = atrium_scene(o.e2e_size, 1280, 720, scene::Integrator::Shaded);
+  const scene::SceneDescription d = shipped_atrium(o.e2e_size);
   std::printf(
-      "\n== e2e: pathcast render frame loop, atrium %lld triangles, shaded 1280x720 spp 1 ao %d, %d frames x "
-      "%d rounds ==\n",
-      static_cast<long long>(o.e2e_size), d.render.ao_samples, o.e2e_frames, o.repeat);
+      "\n== e2e: pathcast render frame loop, atrium %lld triangles, shaded 1280x720 spp %d ao %d denoise %s "
+      "(the scene's defaults), %d frames x %d rounds ==\n",
+      static_cast<long long>(o.e2e_size), d.render.spp, d.render.ao_samples, d.render.denoise ? "on" : "off",
+      o.e2e_frames, o.repeat);
   const render::EmbreeScene scene(d);
   const path::CameraPath path = atrium_path();
   const fs::path dir = fs::path(o.out_dir) / "e2e";
@@ -160,8 +176,9 @@ struct Timing {
 }  // namespace
 
 void run_codecs(const Options& o) {
-  std::printf("\n== codecs: one shaded 1280x720 frame encoded, medians of %d ==\n", o.repeat);
-  const scene::SceneDescription d = atrium_scene(o.e2e_size, 1280, 720, scene::Integrator::Shaded);
+  const scene::SceneDescription d = shipped_atrium(o.e2e_size);
+  std::printf("\n== codecs: one shaded 1280x720 frame (spp %d ao %d denoise %s) encoded, medians of %d ==\n",
+              d.render.spp, d.render.ao_samples, d.render.denoise ? "on" : "off", o.repeat);
   const render::EmbreeScene scene(d);
   const path::CameraPath path = atrium_path();
   const int k = path.frame_count() / 2;

@@ -14,7 +14,9 @@ namespace pathcast::image {
 // row, the one whose bytes have the smallest sum of magnitudes, as libpng does).
 enum class PngFilter { None, Sub, Up, Average, Paeth, Adaptive };
 
-// Chosen by measurement on 720p frames (BENCHMARKS.md#png-encoding).
+// Chosen by measurement on a 720p shaded atrium frame as rendered by default
+// (denoised; BENCHMARKS.md#png-encoding): "up" at level 1 is both the fastest
+// and the smallest of the level-1 choices.
 inline constexpr int kPngLevel = 1;
 inline constexpr PngFilter kPngFilter = PngFilter::Up;
 
