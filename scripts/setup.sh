@@ -9,7 +9,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libembree-dev libtbb-dev
-  libopenimageio-dev openimageio-tools libopenexr-dev libdeflate-dev
+  libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev libdeflate-dev
   libglm-dev libyaml-cpp-dev libassimp-dev libfreetype-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev help2man
