@@ -7,21 +7,6 @@ namespace {
 
 constexpr std::size_t kErrorSize = 1024;
 
-std::unique_ptr<ImageFile> open_any(const std::string& path, const unsigned char* bytes, std::size_t size,
-                                    PcOpenMode mode, std::string* error,
-                                    std::unique_ptr<ImageFile> (*make)(const PcImageModule&, void*,
-                                                                       const ImageInfo&)) {
-  const PcImageModule& module = image_module();
-  ImageInfo info{};
-  char message[kErrorSize] = "";
-  void* handle = module.open(path.c_str(), bytes, size, mode, &info, message, sizeof message);
-  if (handle == nullptr) {
-    if (error) *error = one_line(message);
-    return nullptr;
-  }
-  return make(module, handle, info);
-}
-
 }  // namespace
 
 std::string one_line(std::string text) {
@@ -31,10 +16,21 @@ std::string one_line(std::string text) {
   return text.empty() ? "unknown error" : text;
 }
 
+std::unique_ptr<ImageFile> ImageFile::open_any(const std::string& path, const unsigned char* bytes,
+                                               std::size_t size, PcOpenMode mode, std::string* error) {
+  const PcImageModule& module = image_module();
+  ImageInfo info{};
+  char message[kErrorSize] = "";
+  void* handle = module.open(path.c_str(), bytes, size, mode, &info, message, sizeof message);
+  if (handle == nullptr) {
+    if (error) *error = one_line(message);
+    return nullptr;
+  }
+  return std::unique_ptr<ImageFile>(new ImageFile(module, handle, info));
+}
+
 std::unique_ptr<ImageFile> ImageFile::open(const std::string& path, PcOpenMode mode, std::string* error) {
-  return open_any(path, nullptr, 0, mode, error, [](const PcImageModule& m, void* h, const ImageInfo& i) {
-    return std::unique_ptr<ImageFile>(new ImageFile(m, h, i));
-  });
+  return open_any(path, nullptr, 0, mode, error);
 }
 
 std::unique_ptr<ImageFile> ImageFile::open_memory(const std::string& name,
@@ -42,10 +38,7 @@ std::unique_ptr<ImageFile> ImageFile::open_memory(const std::string& name,
                                                   std::string* error) {
   // A non-null pointer even for no bytes: null means "a file" to the module.
   static const unsigned char empty = 0;
-  return open_any(name, bytes.empty() ? &empty : bytes.data(), bytes.size(), mode, error,
-                  [](const PcImageModule& m, void* h, const ImageInfo& i) {
-                    return std::unique_ptr<ImageFile>(new ImageFile(m, h, i));
-                  });
+  return open_any(name, bytes.empty() ? &empty : bytes.data(), bytes.size(), mode, error);
 }
 
 ImageFile::~ImageFile() { module_.close(handle_); }

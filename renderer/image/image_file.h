@@ -36,6 +36,8 @@ class ImageFile {
  private:
   ImageFile(const PcImageModule& module, void* handle, const ImageInfo& info)
       : module_(module), handle_(handle), info_(info) {}
+  static std::unique_ptr<ImageFile> open_any(const std::string& path, const unsigned char* bytes,
+                                             std::size_t size, PcOpenMode mode, std::string* error);
   bool read(int type, int first, int end, void* pixels, std::string* error);
 
   const PcImageModule& module_;

@@ -23,14 +23,18 @@ constexpr int kMaxLookups = 64;  // lookups handed to the image module at once
 // Handles by image, for the process: a texture is registered once however
 // many scenes use it, and the images stay alive while the module's cache
 // may read their texels (image/module_abi.h).
+struct Registered {
+  std::shared_ptr<const TextureImage> image;
+  void* handle;
+};
+
 void* handle_for(const std::shared_ptr<const TextureImage>& image) {
   static std::mutex mutex;
-  static std::map<const TextureImage*, std::shared_ptr<const TextureImage>> images;
-  static std::map<const TextureImage*, void*> handles;
+  static std::map<const TextureImage*, Registered> registry;
   const std::lock_guard lock(mutex);
-  if (auto it = handles.find(image.get()); it != handles.end()) return it->second;
+  if (auto it = registry.find(image.get()); it != registry.end()) return it->second.handle;
   const PcImageModule& module = image::image_module();
-  const std::string name = "pathcast-texture:" + std::to_string(handles.size()) + ":" + image->name;
+  const std::string name = "pathcast-texture:" + std::to_string(registry.size()) + ":" + image->name;
   std::vector<PcTextureLevel> levels;
   for (const TextureImage::Level& l : image->levels) levels.push_back({l.width, l.height, l.rgb.data()});
   char error[1024] = "";
@@ -38,8 +42,7 @@ void* handle_for(const std::shared_ptr<const TextureImage>& image) {
       module.texture_add(name.c_str(), levels.data(), static_cast<int>(levels.size()), error, sizeof error);
   if (handle == nullptr)
     throw Error(ExitCode::Internal, "OpenImageIO refused the texture " + image->name + ": " + error);
-  images.emplace(image.get(), image);
-  handles.emplace(image.get(), handle);
+  registry.emplace(image.get(), Registered{image, handle});
   return handle;
 }
 
