@@ -1,6 +1,8 @@
 #include "output/metrics_json.h"
 
 #include <cmath>
+#include <initializer_list>
+#include <variant>
 
 namespace pathcast::output {
 namespace {
@@ -15,37 +17,59 @@ Json numbers(const std::vector<double>& values) {
   return list;
 }
 
-Json orientation_entry(const path::OrientationMetrics& m) {
+// One JSON object of a method's metrics: its fields in the order of the
+// table, scalars as numbers (null where not finite), jump lists as arrays.
+template <class M>
+struct Field {
+  const char* name;
+  std::variant<double M::*, std::vector<double> M::*> member;
+};
+
+template <class M>
+Json entry(const M& m, std::initializer_list<Field<M>> fields) {
   Json j = Json::object();
-  j["max_omega_jump"] = number(m.max_omega_jump);
-  j["max_alpha_jump"] = number(m.max_alpha_jump);
-  j["rms_angular_accel"] = number(m.rms_angular_accel);
-  j["rms_angular_jerk"] = number(m.rms_angular_jerk);
-  j["ldlj_angular"] = number(m.ldlj_angular);
-  j["sparc_angular"] = number(m.sparc_angular);
-  j["total_rotation_deg"] = number(m.total_rotation_deg);
-  j["peak_angular_speed"] = number(m.peak_angular_speed);
-  j["omega_jumps"] = numbers(m.omega_jumps);
-  j["peak_angular_accel"] = number(m.peak_angular_accel);
-  j["ldlj_angular_sampled"] = number(m.ldlj_angular_sampled);
-  j["sparc_angular_sampled"] = number(m.sparc_angular_sampled);
+  for (const Field<M>& f : fields) {
+    if (const auto* scalar = std::get_if<double M::*>(&f.member))
+      j[f.name] = number(m.**scalar);
+    else
+      j[f.name] = numbers(m.*std::get<std::vector<double> M::*>(f.member));
+  }
   return j;
 }
 
+Json orientation_entry(const path::OrientationMetrics& m) {
+  using O = path::OrientationMetrics;
+  return entry<O>(m, {
+                         {"max_omega_jump", &O::max_omega_jump},
+                         {"max_alpha_jump", &O::max_alpha_jump},
+                         {"rms_angular_accel", &O::rms_angular_accel},
+                         {"rms_angular_jerk", &O::rms_angular_jerk},
+                         {"ldlj_angular", &O::ldlj_angular},
+                         {"sparc_angular", &O::sparc_angular},
+                         {"total_rotation_deg", &O::total_rotation_deg},
+                         {"peak_angular_speed", &O::peak_angular_speed},
+                         {"omega_jumps", &O::omega_jumps},
+                         {"peak_angular_accel", &O::peak_angular_accel},
+                         {"ldlj_angular_sampled", &O::ldlj_angular_sampled},
+                         {"sparc_angular_sampled", &O::sparc_angular_sampled},
+                     });
+}
+
 Json position_entry(const path::PositionMetrics& m) {
-  Json j = Json::object();
-  j["max_velocity_jump"] = number(m.max_velocity_jump);
-  j["max_accel_jump"] = number(m.max_accel_jump);
-  j["rms_jerk"] = number(m.rms_jerk);
-  j["ldlj_linear"] = number(m.ldlj_linear);
-  j["sparc_linear"] = number(m.sparc_linear);
-  j["length"] = number(m.length);
-  j["peak_speed"] = number(m.peak_speed);
-  j["velocity_jumps"] = numbers(m.velocity_jumps);
-  j["peak_accel"] = number(m.peak_accel);
-  j["ldlj_linear_sampled"] = number(m.ldlj_linear_sampled);
-  j["sparc_linear_sampled"] = number(m.sparc_linear_sampled);
-  return j;
+  using P = path::PositionMetrics;
+  return entry<P>(m, {
+                         {"max_velocity_jump", &P::max_velocity_jump},
+                         {"max_accel_jump", &P::max_accel_jump},
+                         {"rms_jerk", &P::rms_jerk},
+                         {"ldlj_linear", &P::ldlj_linear},
+                         {"sparc_linear", &P::sparc_linear},
+                         {"length", &P::length},
+                         {"peak_speed", &P::peak_speed},
+                         {"velocity_jumps", &P::velocity_jumps},
+                         {"peak_accel", &P::peak_accel},
+                         {"ldlj_linear_sampled", &P::ldlj_linear_sampled},
+                         {"sparc_linear_sampled", &P::sparc_linear_sampled},
+                     });
 }
 
 }  // namespace

@@ -22,26 +22,18 @@ struct Range {
   double span() const { return hi - lo; }
 };
 
-Range x_extent(const Plot& p) {
+// The data's range along one axis (`&Point2::x` or `&Point2::y`); vertical
+// markers stand at an x only.
+Range extent(const Plot& p, double Point2::*axis) {
   Range r;
   for (const Series& s : p.series)
-    for (const Point2& q : s.points) r.add(q.x);
-  for (const VerticalMarker& m : p.markers) r.add(m.x);
+    for (const Point2& q : s.points) r.add(q.*axis);
+  if (axis == &Point2::x)
+    for (const VerticalMarker& m : p.markers) r.add(m.x);
   for (const PointGroup& g : p.point_groups)
-    for (const PointMarker& m : g.points) r.add(m.at.x);
+    for (const PointMarker& m : g.points) r.add(m.at.*axis);
   for (const ArrowGroup& g : p.arrow_groups)
-    for (const Arrow& a : g.arrows) r.add(a.from.x), r.add(a.to.x);
-  return r;
-}
-
-Range y_extent(const Plot& p) {
-  Range r;
-  for (const Series& s : p.series)
-    for (const Point2& q : s.points) r.add(q.y);
-  for (const PointGroup& g : p.point_groups)
-    for (const PointMarker& m : g.points) r.add(m.at.y);
-  for (const ArrowGroup& g : p.arrow_groups)
-    for (const Arrow& a : g.arrows) r.add(a.from.y), r.add(a.to.y);
+    for (const Arrow& a : g.arrows) r.add(a.from.*axis), r.add(a.to.*axis);
   return r;
 }
 
@@ -145,7 +137,7 @@ void fit_axes(const Plot& plot, const PlotStyle& st, const Font& font, PlotLayou
   const double m = st.margin;
   const double y_label_w = (!st.compact && !plot.y.label.empty()) ? st.label_px * 1.5 : 0.0;
   double tick_label_w = font.width("0.0", st.tick_px);
-  const Range x0 = settle(x_extent(plot), plot.x), y0 = settle(y_extent(plot), plot.y);
+  const Range x0 = settle(extent(plot, &Point2::x), plot.x), y0 = settle(extent(plot, &Point2::y), plot.y);
   Range xr, yr;
   for (int pass = 0; pass < 2; ++pass) {
     L.left = m + y_label_w + tick_label_w + L.tick_length + 5;
