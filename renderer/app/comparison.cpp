@@ -142,12 +142,30 @@ fs::path ComparisonJob::composed_frame(int frame) const {
 
 ComparisonResult ComparisonJob::run(const render::EmbreeScene& scene) const {
   const auto start = Clock::now();
-  const ComparisonRequest& r = request_;
-  const bool quiet = r.progress == ProgressMode::Quiet;
-  const std::vector<int>& frames = renders_.front().frames;
   ComparisonResult result;
+  const auto stopped = [&] {
+    result.seconds = seconds_since(start);
+    return result;
+  };
+  const std::vector<plot::NamedPath> named = write_numbers_and_plots(result);
+  std::set<int> fresh;
+  if (!render_methods(scene, named, fresh, result)) return stopped();
+  const plot::ComparisonComposer composer(named, request_.settings.width, request_.settings.height);
+  std::vector<fs::path> finals;
+  if (!compose_frames(composer, fresh, finals, result)) return stopped();
+  write_video_and_report(composer, named, finals, result);
+  if (request_.table) {
+    print_metrics_table(request_.table, result.metrics,
+                        key_labels(renders_.front().camera, result.metrics.keys));
+    std::fflush(request_.table);
+  }
+  result.seconds = seconds_since(start);
+  return result;
+}
 
-  // 1. The numbers and the plots first: cheap, and there even if the render is stopped.
+// 1. The numbers and the plots first: cheap, and there even if the render is stopped.
+std::vector<plot::NamedPath> ComparisonJob::write_numbers_and_plots(ComparisonResult& result) const {
+  const ComparisonRequest& r = request_;
   result.metrics = measure(r, renders_);
   std::vector<plot::NamedPath> named;
   for (std::size_t i = 0; i < renders_.size(); ++i)
@@ -156,10 +174,15 @@ ComparisonResult ComparisonJob::run(const render::EmbreeScene& scene) const {
   plot::write_angular_speed_plot(named, r.dir / "angular_speed");
   plot::write_angular_accel_plot(named, r.dir / "angular_accel");
   plot::write_topdown_plot(named, r.dir / "path_topdown");
+  return named;
+}
 
-  // 2. Each method's frames (resumable). A composed frame is redone when any
-  //    of its panels was rendered now.
-  std::set<int> fresh;
+// 2. Each method's frames (resumable). `fresh` collects the frames rendered
+//    now: a composed frame is redone when any of its panels is fresh.
+bool ComparisonJob::render_methods(const render::EmbreeScene& scene,
+                                   const std::vector<plot::NamedPath>& named, std::set<int>& fresh,
+                                   ComparisonResult& result) const {
+  const bool quiet = request_.progress == ProgressMode::Quiet;
   for (std::size_t i = 0; i < renders_.size(); ++i) {
     const RenderRequest& render = renders_[i];
     const FramePlan plan = plan_frames(render);
@@ -177,21 +200,24 @@ ComparisonResult ComparisonJob::run(const render::EmbreeScene& scene) const {
     if (job.stop_signal != 0 || StopOnSignals::requested() != 0) {
       remove_stale_temporaries(render);
       result.stop_signal = job.stop_signal != 0 ? job.stop_signal : StopOnSignals::requested();
-      result.seconds = seconds_since(start);
-      return result;
+      return false;
     }
   }
+  return true;
+}
 
-  // 3. Composition, on all cores (compose() is const and stateless).
-  const plot::ComparisonComposer composer(named, r.settings.width, r.settings.height);
+// 3. Composition, on all cores (compose() is const and stateless). `finals`
+//    gets every composed frame's file, in frame order, for the video.
+bool ComparisonJob::compose_frames(const plot::ComparisonComposer& composer, const std::set<int>& fresh,
+                                   std::vector<fs::path>& finals, ComparisonResult& result) const {
+  const ComparisonRequest& r = request_;
   std::vector<int> to_compose;
-  std::vector<fs::path> finals;
-  for (int k : frames) {
+  for (int k : renders_.front().frames) {
     finals.push_back(composed_frame(k));
     if (r.force || fresh.count(k) || !output::final_exists(composed_frame(k))) to_compose.push_back(k);
   }
   output::remove_stale_temporaries(finals);
-  if (!quiet)
+  if (r.progress != ProgressMode::Quiet)
     std::fprintf(stderr, "pathcast compare: composing %zu frames of %dx%d\n", to_compose.size(),
                  composer.width(), composer.height());
   std::atomic<int> composed{0};
@@ -219,11 +245,18 @@ ComparisonResult ComparisonJob::run(const render::EmbreeScene& scene) const {
   if (StopOnSignals::requested() != 0) {
     output::remove_stale_temporaries(finals);
     result.stop_signal = StopOnSignals::requested();
-    result.seconds = seconds_since(start);
-    return result;
+    return false;
   }
+  return true;
+}
 
-  // 4. The video, at the path's frame rate.
+// 4. The video, at the path's frame rate; 5. the page that shows it all,
+//    once the video it plays exists.
+void ComparisonJob::write_video_and_report(const plot::ComparisonComposer& composer,
+                                           const std::vector<plot::NamedPath>& named,
+                                           const std::vector<fs::path>& finals,
+                                           ComparisonResult& result) const {
+  const ComparisonRequest& r = request_;
   result.video = comparison_video(r.dir, r.video_codec);
   output::VideoSettings video;
   video.fps = renders_.front().camera.fps();
@@ -234,27 +267,17 @@ ComparisonResult ComparisonJob::run(const render::EmbreeScene& scene) const {
     video.progress = [&progress](int, int) { progress.encoded_frame(); };
     output::encode_video(finals, result.video, video);
   }
-
-  // 5. The page that shows it all, once the video it plays exists.
   CompareReport report;
   report.scene_name = r.scene_name;
   report.path_name = r.path_name;
   report.command_line = r.command_line;
   report.methods = named;
   report.metrics = result.metrics;
-  report.frames = static_cast<int>(frames.size());
+  report.frames = static_cast<int>(finals.size());
   report.fps = video.fps;
   report.video_width = composer.width();
   report.video_height = composer.height();
   write_compare_report(report, r.dir);
-
-  // 6. The table.
-  if (r.table) {
-    print_metrics_table(r.table, result.metrics, key_labels(renders_.front().camera, result.metrics.keys));
-    std::fflush(r.table);
-  }
-  result.seconds = seconds_since(start);
-  return result;
 }
 
 ComparisonResult run_comparison(const render::EmbreeScene& scene, ComparisonRequest request) {

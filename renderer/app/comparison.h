@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,11 @@
 #include "path/keyframes.h"
 #include "render/embree_scene.h"
 #include "scene/scene.h"
+
+namespace pathcast::plot {
+class ComparisonComposer;
+struct NamedPath;
+}  // namespace pathcast::plot
 
 namespace pathcast::app {
 
@@ -85,6 +91,18 @@ class ComparisonJob {
   ComparisonResult run(const render::EmbreeScene& scene) const;
 
  private:
+  // The stages of run(), in order. Each of the last three returns false
+  // when a stop signal ended it (result.stop_signal set).
+  std::vector<plot::NamedPath> write_numbers_and_plots(ComparisonResult& result) const;
+  bool render_methods(const render::EmbreeScene& scene, const std::vector<plot::NamedPath>& named,
+                      std::set<int>& fresh, ComparisonResult& result) const;
+  bool compose_frames(const plot::ComparisonComposer& composer, const std::set<int>& fresh,
+                      std::vector<std::filesystem::path>& finals, ComparisonResult& result) const;
+  void write_video_and_report(const plot::ComparisonComposer& composer,
+                              const std::vector<plot::NamedPath>& named,
+                              const std::vector<std::filesystem::path>& finals,
+                              ComparisonResult& result) const;
+
   ComparisonRequest request_;
   std::vector<RenderRequest> renders_;
   output::OutputPattern composed_;

@@ -6,27 +6,13 @@
 #include <memory>
 
 #include "base/error.h"
+#include "base/hash.h"
 #include "image/png_encoder.h"
 #include "output/atomic_file.h"
 #include "output/exr_writer.h"
 #include "output/half_convert.h"
 
 namespace pathcast::output {
-
-namespace {
-
-// A 32-bit integer hash with good avalanche (the "lowbias32" finaliser);
-// the dither must look like noise, not a pattern, yet be a pure function.
-std::uint32_t mix(std::uint32_t v) {
-  v ^= v >> 16;
-  v *= 0x7feb352du;
-  v ^= v >> 15;
-  v *= 0x846ca68bu;
-  v ^= v >> 16;
-  return v;
-}
-
-}  // namespace
 
 void check_film(const render::Film& film) {
   const std::size_t n = film.pixel_count();
@@ -111,10 +97,10 @@ std::vector<std::uint8_t> to_srgb8(const float* pixels, int width, int height, i
       const float* p =
           pixels + (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + x) * channels;
       const std::uint32_t base =
-          mix(static_cast<std::uint32_t>(x) * 0x9e3779b9u ^ mix(static_cast<std::uint32_t>(y)));
+          lowbias32(static_cast<std::uint32_t>(x) * 0x9e3779b9u ^ lowbias32(static_cast<std::uint32_t>(y)));
       for (int c = 0; c < 3; ++c) {
         // Uniform noise in [0, 1) added before floor: E[q] = 255·s exactly.
-        const double u = (mix(base + static_cast<std::uint32_t>(c)) >> 8) * (1.0 / 16777216.0);
+        const double u = (lowbias32(base + static_cast<std::uint32_t>(c)) >> 8) * (1.0 / 16777216.0);
         const double q = std::floor(255.0 * linear_to_srgb_table(p[c]) + u);
         out[o++] = static_cast<std::uint8_t>(q < 0.0 ? 0.0 : (q > 255.0 ? 255.0 : q));
       }

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "base/hash.h"
+
 namespace pathcast::render {
 
 inline std::uint32_t rotl32(std::uint32_t x, int r) { return (x << r) | (x >> (32 - r)); }
@@ -30,12 +32,7 @@ inline std::uint32_t hash5(std::uint32_t a, std::uint32_t b, std::uint32_t c, st
     h = h * 5u + 0xe6546b64u;
   }
   h ^= 20u;
-  h ^= h >> 16;
-  h *= 0x85ebca6bu;
-  h ^= h >> 13;
-  h *= 0xc2b2ae35u;
-  h ^= h >> 16;
-  return h;
+  return murmur3_fmix32(h);
 }
 
 // The random bits of (frame, pixel, sample, dimension).
