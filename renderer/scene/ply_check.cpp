@@ -238,6 +238,11 @@ std::string read_header(const std::vector<unsigned char>& bytes, PlyHeader& h) {
     } else if (word == "property") {
       if (std::string problem = read_property(line, words, where, elements); !problem.empty()) return problem;
     } else if (word == "end_header") {
+      // The body starts after this line for us; assimp starts it after the
+      // word and the whitespace it skips, so anything more on the line would
+      // make the two read the body from different bytes.
+      if (line != "end_header")
+        return where + "expected 'end_header' alone on its line, found '" + shown(line) + "'";
       body = pos;
     } else if (word != "comment" && word != "obj_info" && !word.empty()) {
       return where + "unexpected '" + shown(word) + "'";

@@ -284,6 +284,12 @@ TEST(PlyCheck, BadHeaderLinesAndNegativeListLengths) {
                                "ply\nformat binary_big_endian 1.0\nformat ascii 1.0\n"
                                "element vertex 1\nproperty float x\nend_header\n0\n"),
                     "PLY header line 3: a second 'format' line");
+  // More than the word on the end_header line: assimp would start the body
+  // at a different byte than the check does.
+  expect_data_error(write_file("end_header_tail.ply",
+                               "ply\nformat binary_big_endian 1.0\nelement face 1\n"
+                               "property list uchar int vertex_ids\nend_header\v\v\n"),
+                    "PLY header line 5: expected 'end_header' alone on its line");
   // Assimp would read "vertex_indices" up to the NUL, we a longer word.
   expect_data_error(
       write_file("nul.ply", std::string("ply\nformat ascii 1.0\nelement face 1\n"
