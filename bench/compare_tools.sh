@@ -21,12 +21,16 @@ pathcast="$build/pathcast"
 now() { date +%s.%N; }
 per_frame() { awk -v a="$1" -v b="$2" -v n="$FRAMES" 'BEGIN { printf "%.4f", (b - a) / n }'; }
 
-# The scene: scenes/atrium.yaml at TRIANGLES, one sun with shadows and no
-# sky-occlusion rays (ao_samples 0), like the other tools' set-up.
-sed -e "s/triangles: 300000/triangles: $TRIANGLES/" -e "s/ao_samples: 8/ao_samples: 0/" \
+# The scene: scenes/atrium.yaml at TRIANGLES. `scene_sun`: one sample a pixel,
+# one sun with shadows, no sky-occlusion rays and no denoiser, like the other
+# tools' set-up; `scene_default`: the scene's own settings (the shipped
+# defaults: several samples, sky rays, denoised).
+settings='s/^render: {.*}/render: {width: 1280, height: 720, spp: 1, integrator: shaded, ao_samples: 0, denoise: false}/'
+sed -e "s/triangles: 300000/triangles: $TRIANGLES/" -e "$settings" \
   "$root/scenes/atrium.yaml" >"$work/scene_sun.yaml"
-sed -e "s/triangles: 300000/triangles: $TRIANGLES/" -e "s/ao_samples: 8/ao_samples: 4/" \
-  "$root/scenes/atrium.yaml" >"$work/scene_ao4.yaml"
+grep -q 'spp: 1, integrator: shaded, ao_samples: 0, denoise: false' "$work/scene_sun.yaml" ||
+  { echo "compare_tools.sh: scenes/atrium.yaml has no one-line render: {...} to replace" >&2; exit 1; }
+sed -e "s/triangles: 300000/triangles: $TRIANGLES/" "$root/scenes/atrium.yaml" >"$work/scene_default.yaml"
 # The flythrough resampled so that FRAMES frames span its 6 s.
 fps=$(awk -v n="$FRAMES" 'BEGIN { printf "%.10g", n / 6 }')
 sed -e "s/^fps: 24/fps: $fps/" "$root/paths/atrium.yaml" >"$work/path.yaml"
@@ -49,7 +53,7 @@ for tool in $TOOLS; do
   case $tool in
     pathcast)
       run_pathcast pathcast "$work/scene_sun.yaml"
-      run_pathcast pathcast_ao4 "$work/scene_ao4.yaml"
+      run_pathcast pathcast_default "$work/scene_default.yaml"
       ;;
     povray)
       mkdir -p "$work/pov"
@@ -79,11 +83,11 @@ done
 echo "atrium $TRIANGLES triangles, ${WIDTH}x${HEIGHT}, $FRAMES frames, load $(cut -d' ' -f1-3 /proc/loadavg); files in $work"
 printf '%-44s %10s %10s\n' "tool (wall time, scene build included)" "s/frame" "x pathcast"
 base=${seconds[pathcast]:-}
-for key in pathcast pathcast_ao4 povray blender blender_render; do
+for key in pathcast pathcast_default povray blender blender_render; do
   [ -n "${seconds[$key]:-}" ] || continue
   case $key in
-    pathcast) label="pathcast shaded, sun + shadow, ao 0" ;;
-    pathcast_ao4) label="pathcast shaded, sun + shadow + 4 AO rays" ;;
+    pathcast) label="pathcast shaded, spp 1, sun + shadow, ao 0" ;;
+    pathcast_default) label="pathcast, the scene's defaults (denoised)" ;;
     povray) label="POV-Ray mesh2, parallel light, no AA" ;;
     blender) label="Blender Cycles, 1 spp, 0 bounces" ;;
     blender_render) label="  (median render call only, BVH kept)" ;;
