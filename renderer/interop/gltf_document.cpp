@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "base/error.h"
+#include "base/format.h"
 
 namespace pathcast::interop {
 
@@ -96,7 +97,13 @@ std::string load_buffer(const JsonRef& buffer, const std::string& file, const st
       if (uri.find("://") != std::string::npos)
         uri_ref->fail("expected a relative file name or a data URI, found a URL " +
                       describe(uri_ref->json()));
-      const std::filesystem::path p = std::filesystem::path(file).parent_path() / percent_decode(uri);
+      const std::string name = percent_decode(uri);
+      // %XX escapes can spell any bytes; a file name we cannot quote in a
+      // message (docs/cli.md#messages) is refused where it stands.
+      if (valid_utf8(name) != name)
+        uri_ref->fail("expected a file name that is UTF-8 once its %XX escapes are decoded, found " +
+                      describe(uri_ref->json()));
+      const std::filesystem::path p = std::filesystem::path(file).parent_path() / name;
       bytes = read_file_bytes(p.string());
     }
   } else {
